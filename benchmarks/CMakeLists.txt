@@ -1,0 +1,10 @@
+# Google Benchmark micro-benchmarks; never pass/fail. Each area adds its own file here.
+function(meniscus_add_benchmark name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE meniscus benchmark::benchmark meniscus_warnings)
+endfunction()
+foreach(b IN ITEMS material element solver)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${b}/CMakeLists.txt")
+    add_subdirectory(${b})
+  endif()
+endforeach()

@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# Installs, with apt, exactly what Meniscus needs to build, test and plot; does nothing when all is present.
+# Usage: bash cmake/install-deps.sh        (as root, or with sudo available)
+set -euo pipefail
+
+packages=(
+  build-essential cmake ninja-build pkg-config   # toolchain
+  libeigen3-dev                                  # small dense tensors
+  libopenmpi-dev openmpi-bin                     # MPI
+  libmetis-dev                                   # graph partitioning
+  libhdf5-openmpi-dev                            # parallel HDF5 output
+  libgmsh-dev gmsh                               # mesh reading / on-the-fly meshing
+  libgsl-dev                                     # root finding, erf (reference solutions)
+  libgtest-dev libgmock-dev                      # unit tests
+  libbenchmark-dev                               # micro-benchmarks
+  libtomlplusplus-dev                            # TOML decks with line/column errors
+  libcli11-dev                                   # command-line parsing
+  libfmt-dev                                     # formatting
+  python3 python3-numpy python3-matplotlib python3-h5py   # plotting and study scripts
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+echo "install-deps: installing ${missing[*]}"
+SUDO=""
+[ "$(id -u)" -eq 0 ] || SUDO=sudo
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -q
+$SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"

@@ -1,0 +1,24 @@
+// SPDX-License-Identifier: MIT
+// Error types. Input errors (bad decks, bad meshes) exit with code 2; numerical failures with code 3.
+#pragma once
+#include <stdexcept>
+#include <string>
+
+namespace meniscus {
+
+/// A problem with what the user gave us: deck, mesh, command line. The message names file, line, key or entity.
+class InputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// The solution went wrong: NaN, energy blow-up, an unconverged local Newton. The message names step, time, cell.
+class NumericalError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+inline constexpr int exit_input_error = 2;
+inline constexpr int exit_numerical_error = 3;
+
+}  // namespace meniscus

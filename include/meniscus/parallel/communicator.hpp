@@ -1,0 +1,37 @@
+// SPDX-License-Identifier: MIT
+// The one place that knows about MPI. Physics kernels never call MPI; they ask a Communicator for reductions.
+// A run without mpirun is simply a communicator of size 1.
+#pragma once
+#include <mpi.h>
+
+namespace meniscus {
+
+/// RAII MPI_Init/MPI_Finalize. Create one in main() (or a test main) before anything else.
+class MpiSession {
+ public:
+  MpiSession(int* argc, char*** argv);
+  ~MpiSession();
+  MpiSession(const MpiSession&) = delete;
+  MpiSession& operator=(const MpiSession&) = delete;
+};
+
+class Communicator {
+ public:
+  static Communicator world();
+  explicit Communicator(MPI_Comm comm) : comm_(comm) {}
+
+  int rank() const;
+  int size() const;
+  bool is_root() const { return rank() == 0; }
+  MPI_Comm raw() const { return comm_; }
+
+  double min(double local) const;  ///< MPI_Allreduce(MIN)
+  double max(double local) const;  ///< MPI_Allreduce(MAX)
+  double sum(double local) const;  ///< MPI_Allreduce(SUM)
+  void barrier() const;
+
+ private:
+  MPI_Comm comm_;
+};
+
+}  // namespace meniscus
