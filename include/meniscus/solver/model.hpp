@@ -1,0 +1,147 @@
+// SPDX-License-Identifier: MIT
+// Everything the explicit step works on: nodal fields, blocks of cells with their precomputed geometry and
+// material-point history, boundary conditions resolved to node/DOF lists. Built once by build_model() from a
+// validated Deck and a Mesh; nothing in it is resized during the time loop.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "meniscus/core/table.hpp"
+#include "meniscus/element/element_geometry.hpp"
+#include "meniscus/input/deck.hpp"
+#include "meniscus/material/elastic_plastic.hpp"
+#include "meniscus/material/steel.hpp"
+#include "meniscus/mesh/mesh.hpp"
+
+namespace meniscus {
+
+/// Heat-conduction data of one material (enthalpy method).
+struct ThermalMaterial {
+  std::string name;
+  double density = 0.0;      ///< kg/m³
+  double solidus = 0.0;      ///< °C
+  double liquidus = 0.0;     ///< °C
+  double latent_slope = 0.0; ///< L/(T_liq − T_sol), J/(kg K): removed from dH/dT for the stable step (eq. 19)
+  Table1D conductivity;      ///< W/(m K) vs °C
+  Table1D enthalpy;          ///< J/kg vs °C
+  Table1D temperature_of_enthalpy;  ///< °C vs J/kg (inverse of `enthalpy`)
+  Table1D liquid_fraction;   ///< vs °C
+
+  /// Sensible specific heat (eq. 19): dH/dT without the latent part, J/(kg K).
+  double sensible_heat(double T) const {
+    const double c = enthalpy.slope(T);
+    return (T > solidus && T < liquidus) ? c - latent_slope : c;
+  }
+};
+
+/// Material-point history of one block for model M, double-buffered (old → new, swapped once per step).
+template <class M>
+struct MaterialPoints {
+  using model_type = M;
+  typename M::Params params;
+  std::vector<typename M::State> old_state, new_state;  ///< [cell * points + q]
+};
+using BlockMaterial = std::variant<MaterialPoints<ElasticPlastic>, MaterialPoints<Steel>>;
+
+struct Block {
+  std::string name;
+  Integration integration = Integration::reduced;
+  PlaneMode plane = PlaneMode::generalized_plane_strain;
+  double hourglass_stiffness = 0.05;
+  bool skip_liquid = true;
+  int first_cell = 0;  ///< global index of the first cell (output order)
+  std::vector<std::int32_t> cells_to_nodes;
+  std::vector<std::int64_t> source_ids;  ///< gmsh tags for messages
+  ElementGeometry geometry;
+  int thermal_material = 0;  ///< index into Model::thermal_materials
+  double density = 0.0;      ///< physical, kg/m³
+  BlockMaterial material;
+
+  // Per-cell results of the last mechanical update.
+  std::vector<double> stress;          ///< cell-average Cauchy stress, Pa [cell*6]
+  std::vector<double> lame_lambda;     ///< tangent λ, Pa
+  std::vector<double> lame_mu;         ///< tangent μ, Pa
+  std::vector<double> scaled_density;  ///< mechanical density after mass scaling, kg/m³
+  std::vector<std::uint8_t> liquid;    ///< 1 when the cell was skipped as fully liquid
+
+  int num_cells() const { return geometry.cells; }
+};
+
+struct FixedTemperature {
+  std::vector<std::int32_t> nodes;
+  Table1D value;  ///< °C vs s
+};
+
+/// Flux or convection on a facet set, lumped to the facet nodes.
+struct SurfaceHeat {
+  ThermalBcKind kind = ThermalBcKind::flux;
+  std::vector<std::int32_t> nodes;  ///< facet-node list (a node may repeat across facets)
+  std::vector<double> area;         ///< ∫ N_a dA of each entry, m² (m per unit thickness in 2D)
+  Table1D value;                    ///< flux W/m² vs s
+  Table1D h;                        ///< W/(m² K) vs °C
+  double ambient = 0.0;
+};
+
+struct KinematicBc {
+  MechanicalBcKind kind = MechanicalBcKind::fixed;
+  std::vector<std::int32_t> dofs;  ///< node*3 + component
+  Table1D value;
+};
+
+/// Equal-displacement tie: every node of the set moves with one value of `component`.
+struct Tie {
+  std::vector<std::int32_t> nodes;
+  int component = 0;
+};
+
+struct PressureLoad {
+  std::vector<std::int32_t> nodes;
+  std::vector<double> area_normal;  ///< ∫ N_a n dA per entry (3 each), outward
+  Table1D value;                    ///< Pa vs s; traction = −p n
+};
+
+/// The out-of-plane strain of generalized plane strain: one global DOF advanced like any other.
+struct OutOfPlane {
+  bool active = false;
+  double strain = 0.0, rate = 0.0, acceleration = 0.0;
+  double mass = 0.0;       ///< generalized mass, kg (so that ω Δt stays well below 2)
+  double stiffness = 0.0;  ///< Σ (λ+2μ) A, N/m-equivalent
+  double force = 0.0;      ///< −Σ σ_zz A (net out-of-plane force; zero at equilibrium)
+};
+
+struct Model {
+  int dim = 2;
+  int num_nodes = 0;
+  int num_cells = 0;
+  std::vector<double> x;  ///< reference coordinates [node*3 + d], m
+
+  // Mechanics (always 3 components per node; z unused in 2D).
+  std::vector<double> u, v, a, f;  ///< m, m/s (at n−½ / n+½), m/s², N
+  std::vector<double> mass;        ///< scaled lumped mass per node, kg
+  std::vector<double> mass_physical;
+  std::vector<std::uint8_t> dof_constrained;  ///< per dof: 1 when a kinematic BC controls it
+
+  // Thermal.
+  std::vector<double> T;            ///< °C
+  std::vector<double> H;            ///< J/kg
+  std::vector<double> capacity;     ///< Σ ρ ∫N_a dV, kg (never mass-scaled)
+  std::vector<double> heat;         ///< heat flow into the node, W
+  std::vector<std::int32_t> node_material;  ///< thermal material index per node
+  std::vector<std::uint8_t> temperature_fixed;
+
+  std::vector<Block> blocks;
+  std::vector<ThermalMaterial> thermal_materials;
+  std::vector<FixedTemperature> fixed_temperatures;
+  std::vector<SurfaceHeat> surface_heat;
+  std::vector<KinematicBc> kinematic_bcs;
+  std::vector<Tie> ties;
+  std::vector<PressureLoad> pressures;
+  OutOfPlane out_of_plane;
+};
+
+/// Builds the model. The deck must already be validated against the mesh.
+Model build_model(const Deck& deck, const Mesh& mesh);
+
+}  // namespace meniscus

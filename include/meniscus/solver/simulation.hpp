@@ -1,0 +1,108 @@
+// SPDX-License-Identifier: MIT
+// The explicit coupled increment (paper Figure 2) and the run around it.
+//
+// One step, as a short list of named kernels:
+//   choose_step → kick_velocities (v^{n+½} = v^{n−½} + ½(Δt^{n−½}+Δt^{n+½}) a^n) → apply_kinematic_bcs →
+//   advance_displacements (u^{n+1} = u^n + Δt v^{n+½}) → advance_temperatures (forward Euler, sub-stepped) →
+//   compute_internal_forces (material update at u^{n+1}, T^{n+1}) → add_external_loads →
+//   compute_accelerations (a = f/m, ties, out-of-plane DOF) → audit_energy → commit.
+// Temperatures and displacements advance in the same increment without iteration; the gap and the thermal
+// strain couple them through the state of the previous increment.
+#pragma once
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "meniscus/input/deck.hpp"
+#include "meniscus/mechanics/internal_force.hpp"
+#include "meniscus/mesh/mesh.hpp"
+#include "meniscus/parallel/communicator.hpp"
+#include "meniscus/solver/model.hpp"
+
+namespace meniscus {
+
+/// Running energy and heat audit (J; per unit thickness in 2D).
+struct EnergyAudit {
+  double kinetic = 0.0;           ///< ½ Σ m v² with the scaled masses, at n+½
+  double strain = 0.0;            ///< elastic strain energy
+  double hourglass = 0.0;         ///< hourglass energy
+  double plastic_work = 0.0;      ///< accumulated inelastic dissipation
+  double boundary_heat = 0.0;     ///< heat that entered through the boundary since t = 0
+  double stored_enthalpy_change = 0.0;  ///< Σ C (H − H₀)
+  double max_ke_se_ratio = 0.0;   ///< max KE/(SE + plastic work) after the first 1 % of the run
+  double max_added_mass_ratio = 0.0;
+  double added_mass_ratio = 0.0;  ///< current
+};
+
+struct RunSummary {
+  long steps = 0;
+  double end_time = 0.0, wall_s = 0.0, ns_per_element_step = 0.0, peak_rss_mb = 0.0;
+  int elements = 0, nodes = 0, dofs = 0, ranks = 1;
+  long thermal_substeps = 0;
+  bool interrupted = false;
+  std::string status = "completed";  ///< completed | interrupted | failed: <reason>
+  EnergyAudit energy;
+  std::string to_json() const;
+};
+
+struct RunOptions {
+  std::filesystem::path output_dir;       ///< empty: write nothing (tests)
+  std::filesystem::path restart_dir;      ///< non-empty: continue from DIR/checkpoint.bin
+  bool progress = true;                   ///< progress lines on stdout
+  double stop_time = -1.0;                ///< < 0: deck end time; else stop (and checkpoint) here
+};
+
+class Simulation {
+ public:
+  Simulation(const Deck& deck, const Mesh& mesh, const Communicator& comm);
+
+  /// Sets the t = 0 state: stress-free material, tangents, masses, accelerations.
+  void initialize();
+  /// One explicit increment, shortened if needed to land exactly on `t_land`. Throws NumericalError.
+  void step(double t_land = 1e300);
+  /// The whole run: outputs, probes, progress, checkpoints, summary.json. Returns the summary.
+  RunSummary run(const RunOptions& options);
+
+  const Model& model() const { return model_; }
+  Model& model() { return model_; }
+  double time() const { return time_; }
+  long steps() const { return steps_; }
+  double last_dt() const { return dt_prev_; }
+  const EnergyAudit& energy() const { return energy_; }
+  const MechanicsSums& last_mechanics() const { return sums_; }
+  const StableStep& mechanical_limit() const { return mech_limit_; }   ///< without safety factor
+  const StableStep& thermal_limit() const { return thermal_limit_; }  ///< without safety factor
+
+  /// Cell fields for output, in global cell order.
+  std::vector<double> cell_stress() const;           ///< E×6
+  std::vector<double> cell_liquid_fraction() const;  ///< E
+  std::vector<double> cell_temperature() const;      ///< E, mean of the nodes
+
+  void write_checkpoint(const std::filesystem::path& file) const;
+  void read_checkpoint(const std::filesystem::path& file);
+
+ private:
+  double choose_step(double dt_max);
+  void kick_velocities(double dt);
+  void apply_kinematic_bcs(double dt);
+  void advance_displacements(double dt);
+  void advance_temperatures(double dt);
+  void add_external_loads(double t);
+  void compute_accelerations(double dt);
+  void audit_energy();
+  std::string describe_cell(int block, int cell) const;
+
+  Deck deck_;
+  const Mesh& mesh_;
+  Communicator comm_;
+  Model model_;
+  double time_ = 0.0, dt_prev_ = 0.0, dt_nominal_ = 0.0;  ///< dt_nominal_: the step before landing cuts
+  long steps_ = 0, steps_since_scaling_ = 0, thermal_substeps_ = 0;
+  double enthalpy0_ = 0.0;
+  EnergyAudit energy_;
+  MechanicsSums sums_;
+  StableStep mech_limit_, thermal_limit_;
+  std::string dt_control_ = "target";
+};
+
+}  // namespace meniscus

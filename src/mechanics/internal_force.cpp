@@ -1,0 +1,236 @@
+// SPDX-License-Identifier: MIT
+#include "meniscus/mechanics/internal_force.hpp"
+
+#include <cmath>
+#include <variant>
+
+#include "meniscus/element/shape.hpp"
+
+namespace meniscus {
+namespace {
+
+/// Shape values at the 2^D Gauss points, for interpolating the temperature at full-integration points.
+template <int D>
+struct GaussShape {
+  double N[1 << D][1 << D];
+  GaussShape() {
+    for (int q = 0; q < (1 << D); ++q) {
+      const auto p = shape::gauss_point<D>(q);
+      shape::values<D>(p.data(), N[q]);
+    }
+  }
+};
+
+template <int D>
+inline Voigt6 strain_at(const double* b, const double* ue, double ez) {
+  constexpr int n = shape::Reference<D>::nodes;
+  double g[3][3] = {};  // displacement gradient ∂u_i/∂x_j
+  for (int a = 0; a < n; ++a)
+    for (int i = 0; i < D; ++i)
+      for (int j = 0; j < D; ++j) g[i][j] += ue[a * 3 + i] * b[a * D + j];
+  if constexpr (D == 2) {
+    return {g[0][0], g[1][1], ez, 0.0, 0.0, 0.5 * (g[0][1] + g[1][0])};
+  } else {
+    return {g[0][0], g[1][1], g[2][2], 0.5 * (g[1][2] + g[2][1]), 0.5 * (g[0][2] + g[2][0]),
+            0.5 * (g[0][1] + g[1][0])};
+  }
+}
+
+template <class M, int D>
+void update_block(Model& m, int block_index, Block& blk, MaterialPoints<M>& mp, double dt, double b1,
+                  MechanicsSums& s) {
+  constexpr int n = shape::Reference<D>::nodes;
+  static const GaussShape<D> gauss;
+  const ElementGeometry& g = blk.geometry;
+  const int np = g.points, nh = g.hourglass_modes;
+  const double liquidus = m.thermal_materials[blk.thermal_material].liquidus;
+  const bool gps = D == 2 && blk.plane == PlaneMode::generalized_plane_strain;
+  const double ez = gps ? m.out_of_plane.strain : 0.0;
+  const double ez_rate = gps ? m.out_of_plane.rate : 0.0;
+  const double xi = b1, damping = std::sqrt(1.0 + xi * xi) - xi;
+  const double* u = m.u.data();
+  const double* v = m.v.data();
+  const double* T = m.T.data();
+  double* f = m.f.data();
+
+  for (int c = 0; c < g.cells; ++c) {
+    const std::int32_t* conn = &blk.cells_to_nodes[static_cast<std::size_t>(c) * n];
+    double ue[n * 3], ve[n * 3], Te[n];
+    bool all_liquid = true;
+    double Tm = 0.0;
+    for (int a = 0; a < n; ++a) {
+      const std::int32_t i = conn[a];
+      for (int d = 0; d < 3; ++d) {
+        ue[a * 3 + d] = u[i * 3 + d];
+        ve[a * 3 + d] = v[i * 3 + d];
+      }
+      Te[a] = T[i];
+      Tm += T[i];
+      all_liquid = all_liquid && T[i] >= liquidus;
+    }
+    Tm *= 1.0 / n;
+    double* sig_out = &blk.stress[static_cast<std::size_t>(c) * 6];
+
+    if (all_liquid && blk.skip_liquid) {
+      for (int q = 0; q < np; ++q) {
+        const double* b = &g.gradient[(static_cast<std::size_t>(c) * np + q) * n * D];
+        M::make_stress_free(mp.params, strain_at<D>(b, ue, ez), Tm, mp.new_state[c * np + q]);
+      }
+      for (int k = 0; k < 6; ++k) sig_out[k] = 0.0;
+      blk.lame_lambda[c] = 0.0;
+      blk.lame_mu[c] = 0.0;
+      blk.liquid[c] = 1;
+      continue;
+    }
+    blk.liquid[c] = 0;
+
+    double fe[n * 3] = {};
+    double sig_avg[6] = {};
+    double lam = 0.0, mu = 0.0;
+    const double rho_s = blk.scaled_density[c];
+    for (int q = 0; q < np; ++q) {
+      const double* b = &g.gradient[(static_cast<std::size_t>(c) * np + q) * n * D];
+      const double w = g.point_weight[static_cast<std::size_t>(c) * np + q];
+      PointInput in;
+      in.strain = strain_at<D>(b, ue, ez);
+      in.dt = dt;
+      if (np == 1) {
+        in.temperature = Tm;
+      } else {
+        double Tq = 0.0;
+        for (int a = 0; a < n; ++a) Tq += gauss.N[q][a] * Te[a];
+        in.temperature = Tq;
+      }
+      const std::size_t p = static_cast<std::size_t>(c) * np + q;
+      const PointResponse r = M::update(mp.params, mp.old_state[p], in, mp.new_state[p]);
+      if (!r.converged && !s.failed) {
+        s.failed = true;
+        s.failed_block = block_index;
+        s.failed_cell = c;
+        s.failed_point = q;
+        s.failed_input = in;
+      }
+      if (r.iterations > s.max_iterations) s.max_iterations = r.iterations;
+      const double K = r.bulk_modulus, G = r.shear_modulus;
+      lam = K - 2.0 * G / 3.0;
+      mu = G;
+      // Elastic strain energy ½σ:D⁻¹:σ = p²/(2K) + s:s/(4G).
+      const double pr = trace(r.stress) / 3.0;
+      const Voigt6 dev = deviator(r.stress);
+      s.strain_energy += w * (pr * pr / (2.0 * K) + ddot(dev, dev) / (4.0 * G));
+      s.dissipation += w * r.dissipation;
+      // Bulk viscosity from the volumetric strain rate at n+½.
+      double div = ez_rate;
+      for (int a = 0; a < n; ++a)
+        for (int d = 0; d < D; ++d) div += b[a * D + d] * ve[a * 3 + d];
+      const double visc = b1 * std::sqrt((lam + 2.0 * mu) * rho_s) * g.length[c] * div;
+      Voigt6 st = r.stress;
+      st[0] += visc;
+      st[1] += visc;
+      st[2] += visc;
+      for (int k = 0; k < 6; ++k) sig_avg[k] += w * r.stress[k];
+      // f_a,i −= w Σ_j σ_ij b_a,j   (Voigt: xx yy zz yz xz xy)
+      const double S[3][3] = {{st[0], st[5], st[4]}, {st[5], st[1], st[3]}, {st[4], st[3], st[2]}};
+      for (int a = 0; a < n; ++a)
+        for (int i = 0; i < D; ++i) {
+          double t = 0.0;
+          for (int j = 0; j < D; ++j) t += S[i][j] * b[a * D + j];
+          fe[a * 3 + i] -= w * t;
+        }
+      if (gps) {
+        s.gps_force -= w * st[2];
+        s.gps_stiffness += w * (lam + 2.0 * mu);
+      }
+    }
+    const double V = g.volume[c];
+    for (int k = 0; k < 6; ++k) sig_out[k] = sig_avg[k] / V;
+    blk.lame_lambda[c] = lam;
+    blk.lame_mu[c] = mu;
+
+    // Flanagan–Belytschko hourglass stiffness (reduced integration).
+    double khg = 0.0;
+    if (nh > 0) {
+      khg = blk.hourglass_stiffness * (lam + 2.0 * mu) * g.hourglass_scale[c] / 8.0;
+      for (int k = 0; k < nh; ++k) {
+        const double* gam = &g.hourglass[(static_cast<std::size_t>(c) * nh + k) * n];
+        for (int d = 0; d < D; ++d) {
+          double qk = 0.0;
+          for (int a = 0; a < n; ++a) qk += gam[a] * ue[a * 3 + d];
+          s.hourglass_energy += 0.5 * khg * qk * qk;
+          for (int a = 0; a < n; ++a) fe[a * 3 + d] -= khg * gam[a] * qk;
+        }
+      }
+    }
+    for (int a = 0; a < n; ++a)
+      for (int d = 0; d < D; ++d) f[conn[a] * 3 + d] += fe[a * 3 + d];
+
+    // Irons' bound with the tangent moduli.
+    const double omega2 = (lam * g.stab_vol[c] + mu * g.stab_dev[c] +
+                           blk.hourglass_stiffness * (lam + 2.0 * mu) * g.stab_hourglass[c]) / rho_s;
+    if (omega2 > 0.0) {
+      const double dtc = 2.0 / std::sqrt(omega2) * damping;
+      if (dtc < s.stable.dt) s.stable = {dtc, block_index, c};
+    }
+  }
+}
+
+template <class Fn>
+void for_each_block(Model& m, Fn&& fn) {
+  for (std::size_t bi = 0; bi < m.blocks.size(); ++bi) {
+    Block& b = m.blocks[bi];
+    std::visit([&](auto& mp) { fn(static_cast<int>(bi), b, mp); }, b.material);
+  }
+}
+
+}  // namespace
+
+void compute_internal_forces(Model& m, double dt, double b1, MechanicsSums& s) {
+  for_each_block(m, [&](int bi, Block& b, auto& mp) {
+    using M = typename std::decay_t<decltype(mp)>::model_type;
+    if (m.dim == 2)
+      update_block<M, 2>(m, bi, b, mp, dt, b1, s);
+    else
+      update_block<M, 3>(m, bi, b, mp, dt, b1, s);
+  });
+}
+
+void make_all_stress_free(Model& m) {
+  for_each_block(m, [&](int, Block& b, auto& mp) {
+    using M = typename std::decay_t<decltype(mp)>::model_type;
+    const int n = b.geometry.nodes, np = b.geometry.points;
+    for (int c = 0; c < b.geometry.cells; ++c) {
+      double Tm = 0.0;
+      for (int a = 0; a < n; ++a) Tm += m.T[b.cells_to_nodes[static_cast<std::size_t>(c) * n + a]];
+      Tm /= n;
+      for (int q = 0; q < np; ++q) {
+        M::make_stress_free(mp.params, voigt_zero, Tm, mp.old_state[static_cast<std::size_t>(c) * np + q]);
+        mp.new_state[static_cast<std::size_t>(c) * np + q] = mp.old_state[static_cast<std::size_t>(c) * np + q];
+      }
+    }
+  });
+}
+
+void commit_material_states(Model& m) {
+  for_each_block(m, [&](int, Block&, auto& mp) { mp.old_state.swap(mp.new_state); });
+}
+
+void gather_point_outputs(const Model& m, std::vector<double>& eqps, std::vector<double>& law) {
+  eqps.assign(m.num_cells, 0.0);
+  law.assign(m.num_cells, 0.0);
+  for (const Block& b : m.blocks) {
+    std::visit(
+        [&](const auto& mp) {
+          using M = typename std::decay_t<decltype(mp)>::model_type;
+          const int np = b.geometry.points;
+          for (int c = 0; c < b.geometry.cells; ++c) {
+            double e = 0.0;
+            for (int q = 0; q < np; ++q) e += M::equivalent_plastic_strain(mp.old_state[static_cast<std::size_t>(c) * np + q]);
+            eqps[b.first_cell + c] = e / np;
+            law[b.first_cell + c] = M::active_law(mp.old_state[static_cast<std::size_t>(c) * np + np - 1]);
+          }
+        },
+        b.material);
+  }
+}
+
+}  // namespace meniscus

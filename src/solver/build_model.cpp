@@ -1,0 +1,220 @@
+// SPDX-License-Identifier: MIT
+// Deck + Mesh → Model: resolve groups to node/DOF lists, precompute geometry, allocate every array once.
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "meniscus/core/error.hpp"
+#include "meniscus/element/shape.hpp"
+#include "meniscus/solver/model.hpp"
+
+namespace meniscus {
+namespace {
+
+ThermalMaterial make_thermal_material(const MaterialConfig& m) {
+  ThermalMaterial t;
+  t.name = m.name;
+  t.density = m.thermal.density;
+  t.solidus = m.thermal.solidus;
+  t.liquidus = m.thermal.liquidus;
+  t.latent_slope = m.thermal.liquidus > m.thermal.solidus
+                       ? m.thermal.latent_heat / (m.thermal.liquidus - m.thermal.solidus)
+                       : 0.0;
+  t.conductivity = m.thermal.conductivity;
+  t.enthalpy = m.thermal.enthalpy;
+  t.liquid_fraction = m.thermal.liquid_fraction;
+  if (!t.enthalpy.is_increasing())
+    throw InputError(m.where.str() + ": enthalpy of material '" + m.name + "' must increase strictly with T");
+  t.temperature_of_enthalpy = t.enthalpy.inverse();
+  return t;
+}
+
+BlockMaterial make_block_material(const MaterialConfig& m, std::size_t points) {
+  if (m.model == MaterialModel::steel) {
+    MaterialPoints<Steel> mp{Steel::make_params(m), {}, {}};
+    mp.old_state.assign(points, Steel::State{});
+    mp.new_state = mp.old_state;
+    return mp;
+  }
+  MaterialPoints<ElasticPlastic> mp{ElasticPlastic::make_params(m), {}, {}};
+  mp.old_state.assign(points, ElasticPlastic::State{});
+  mp.new_state = mp.old_state;
+  return mp;
+}
+
+const NodeSet& node_set(const Mesh& mesh, const std::string& name, const SourceRef& where) {
+  if (const NodeSet* s = mesh.find_node_set(name)) return *s;
+  throw InputError(where.str() + ": no node set or boundary group '" + name + "' in the mesh");
+}
+
+const FacetSet& facet_set(const Mesh& mesh, const std::string& name, const SourceRef& where) {
+  if (const FacetSet* s = mesh.find_facet_set(name)) return *s;
+  throw InputError(where.str() + ": no boundary (facet) group '" + name + "' in the mesh");
+}
+
+/// Lumped facet integrals ∫ N_a dA and ∫ N_a n dA (outward) for every facet node, in facet order.
+void integrate_facets(const Mesh& mesh, const FacetSet& fs, std::vector<std::int32_t>& nodes,
+                      std::vector<double>& area, std::vector<double>& area_normal) {
+  const int nf = nodes_per_facet(mesh.kind);
+  const std::size_t count = fs.facets_to_nodes.size() / nf;
+  auto X = [&](int node, int d) { return mesh.coordinates[static_cast<std::size_t>(node) * 3 + d]; };
+  for (std::size_t f = 0; f < count; ++f) {
+    const std::int32_t* fn = &fs.facets_to_nodes[f * nf];
+    if (nf == 2) {
+      const double dx = X(fn[1], 0) - X(fn[0], 0), dy = X(fn[1], 1) - X(fn[0], 1);
+      const double len = std::hypot(dx, dy);
+      for (int a = 0; a < 2; ++a) {
+        nodes.push_back(fn[a]);
+        area.push_back(0.5 * len);
+        area_normal.insert(area_normal.end(), {0.5 * dy, -0.5 * dx, 0.0});
+      }
+    } else {
+      double A[4] = {}, An[4][3] = {};
+      for (int q = 0; q < 4; ++q) {
+        const auto p = shape::gauss_point<2>(q);
+        double N[4], dN[8];
+        shape::values<2>(p.data(), N);
+        shape::reference_gradients<2>(p.data(), dN);
+        double t1[3] = {}, t2[3] = {};
+        for (int a = 0; a < 4; ++a)
+          for (int d = 0; d < 3; ++d) {
+            t1[d] += X(fn[a], d) * dN[a * 2];
+            t2[d] += X(fn[a], d) * dN[a * 2 + 1];
+          }
+        const double n[3] = {t1[1] * t2[2] - t1[2] * t2[1], t1[2] * t2[0] - t1[0] * t2[2],
+                             t1[0] * t2[1] - t1[1] * t2[0]};
+        const double jac = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+        for (int a = 0; a < 4; ++a) {
+          A[a] += N[a] * jac;
+          for (int d = 0; d < 3; ++d) An[a][d] += N[a] * n[d];
+        }
+      }
+      for (int a = 0; a < 4; ++a) {
+        nodes.push_back(fn[a]);
+        area.push_back(A[a]);
+        area_normal.insert(area_normal.end(), {An[a][0], An[a][1], An[a][2]});
+      }
+    }
+  }
+}
+
+}  // namespace
+
+Model build_model(const Deck& deck, const Mesh& mesh) {
+  Model m;
+  m.dim = mesh.dim();
+  m.num_nodes = mesh.num_nodes();
+  m.num_cells = mesh.num_cells();
+  m.x = mesh.coordinates;
+  const std::size_t n3 = static_cast<std::size_t>(m.num_nodes) * 3;
+  m.u.assign(n3, 0.0);
+  m.v.assign(n3, 0.0);
+  m.a.assign(n3, 0.0);
+  m.f.assign(n3, 0.0);
+  m.dof_constrained.assign(n3, 0);
+  m.mass.assign(m.num_nodes, 0.0);
+  m.mass_physical.assign(m.num_nodes, 0.0);
+  m.capacity.assign(m.num_nodes, 0.0);
+  m.heat.assign(m.num_nodes, 0.0);
+  m.node_material.assign(m.num_nodes, -1);
+  m.temperature_fixed.assign(m.num_nodes, 0);
+
+  for (const auto& mc : deck.materials) m.thermal_materials.push_back(make_thermal_material(mc));
+
+  bool any_gps = false;
+  for (const auto& bc : deck.blocks) {
+    const CellBlock* cb = mesh.find_block(bc.group);
+    if (!cb) throw InputError(bc.where.str() + ": no cell group '" + bc.group + "' in the mesh");
+    const MaterialConfig* mc = deck.find_material(bc.material);
+    if (!mc) throw InputError(bc.where.str() + ": unknown material '" + bc.material + "'");
+    Block b;
+    b.name = bc.group;
+    b.integration = bc.integration;
+    b.plane = bc.plane;
+    b.hourglass_stiffness = bc.hourglass_stiffness;
+    b.skip_liquid = bc.skip_liquid;
+    b.first_cell = cb->first_cell;
+    b.cells_to_nodes = cb->cells_to_nodes;
+    b.source_ids = cb->source_ids;
+    b.geometry = build_element_geometry(mesh, *cb, bc.integration);
+    b.thermal_material = static_cast<int>(mc - deck.materials.data());
+    b.density = mc->thermal.density;
+    const int nc = b.geometry.cells;
+    b.material = make_block_material(*mc, static_cast<std::size_t>(nc) * b.geometry.points);
+    b.stress.assign(static_cast<std::size_t>(nc) * 6, 0.0);
+    b.lame_lambda.assign(nc, 0.0);
+    b.lame_mu.assign(nc, 0.0);
+    b.scaled_density.assign(nc, b.density);
+    b.liquid.assign(nc, 0);
+    const int n = b.geometry.nodes;
+    for (int c = 0; c < nc; ++c)
+      for (int a = 0; a < n; ++a) {
+        const int node = b.cells_to_nodes[static_cast<std::size_t>(c) * n + a];
+        const double w = b.geometry.lumped_weight[static_cast<std::size_t>(c) * n + a];
+        m.capacity[node] += b.density * w;
+        m.mass_physical[node] += b.density * w;
+        if (m.node_material[node] < 0) m.node_material[node] = b.thermal_material;
+      }
+    any_gps = any_gps || (m.dim == 2 && bc.plane == PlaneMode::generalized_plane_strain);
+    m.blocks.push_back(std::move(b));
+  }
+  for (int i = 0; i < m.num_nodes; ++i)
+    if (m.node_material[i] < 0)
+      throw InputError("mesh node " + std::to_string(mesh.node_source_ids.empty() ? i : mesh.node_source_ids[i]) +
+                       " belongs to no block of the deck (every cell group must have a [[block]])");
+  m.mass = m.mass_physical;
+  m.out_of_plane.active = any_gps;
+
+  m.T.assign(m.num_nodes, deck.initial.temperature);
+  m.H.resize(m.num_nodes);
+  for (int i = 0; i < m.num_nodes; ++i) m.H[i] = m.thermal_materials[m.node_material[i]].enthalpy(m.T[i]);
+
+  for (const auto& bc : deck.thermal_bcs) {
+    if (bc.kind == ThermalBcKind::temperature) {
+      FixedTemperature ft{node_set(mesh, bc.group, bc.where).nodes, bc.value};
+      for (int node : ft.nodes) m.temperature_fixed[node] = 1;
+      m.fixed_temperatures.push_back(std::move(ft));
+    } else {
+      SurfaceHeat sh;
+      sh.kind = bc.kind;
+      std::vector<double> an;
+      integrate_facets(mesh, facet_set(mesh, bc.group, bc.where), sh.nodes, sh.area, an);
+      sh.value = bc.value;
+      sh.h = bc.h;
+      sh.ambient = bc.ambient;
+      m.surface_heat.push_back(std::move(sh));
+    }
+  }
+  for (const auto& bc : deck.mechanical_bcs) {
+    if (bc.kind == MechanicalBcKind::pressure) {
+      PressureLoad p;
+      std::vector<double> area;
+      integrate_facets(mesh, facet_set(mesh, bc.group, bc.where), p.nodes, area, p.area_normal);
+      p.value = bc.value;
+      m.pressures.push_back(std::move(p));
+      continue;
+    }
+    const NodeSet& ns = node_set(mesh, bc.group, bc.where);
+    for (int d = 0; d < 3; ++d) {
+      if (!bc.components[d]) continue;
+      if (d >= m.dim)
+        throw InputError(bc.where.str() + ": component z does not exist in a 2D model (use the block's plane mode)");
+      if (bc.kind == MechanicalBcKind::tie) {
+        m.ties.push_back(Tie{ns.nodes, d});
+        continue;
+      }
+      KinematicBc k{bc.kind, {}, bc.value};
+      for (int node : ns.nodes) {
+        k.dofs.push_back(node * 3 + d);
+        m.dof_constrained[static_cast<std::size_t>(node) * 3 + d] = 1;
+      }
+      m.kinematic_bcs.push_back(std::move(k));
+    }
+  }
+  // 2D: the z components do not exist; keep them constrained at zero.
+  if (m.dim == 2)
+    for (int i = 0; i < m.num_nodes; ++i) m.dof_constrained[static_cast<std::size_t>(i) * 3 + 2] = 1;
+  return m;
+}
+
+}  // namespace meniscus

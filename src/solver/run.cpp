@@ -1,0 +1,239 @@
+// SPDX-License-Identifier: MIT
+// The run around the step: output times hit exactly, HDF5/XDMF and probe output, progress lines, checkpoints,
+// SIGINT, the last good state on numerical failure, and summary.json.
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <fstream>
+#include <optional>
+
+#include <fmt/format.h>
+
+#include "meniscus/core/error.hpp"
+#include "meniscus/io/line_probe.hpp"
+#include "meniscus/io/results_writer.hpp"
+#include "meniscus/solver/simulation.hpp"
+
+namespace meniscus {
+namespace {
+
+volatile std::sig_atomic_t interrupt_requested = 0;
+extern "C" void on_sigint(int) { interrupt_requested = 1; }
+
+double peak_rss_mb() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_maxrss) / 1024.0;
+}
+
+/// Output times: the listed ones, every `interval`, and the end; sorted, unique, within (0, end].
+std::vector<double> output_times(const OutputConfig& out, double end) {
+  std::vector<double> t;
+  for (double x : out.times)
+    if (x > 0.0 && x <= end) t.push_back(x);
+  if (out.interval > 0.0)
+    for (long k = 1; k * out.interval < end * (1.0 - 1e-12); ++k) t.push_back(static_cast<double>(k) * out.interval);
+  t.push_back(end);
+  std::sort(t.begin(), t.end());
+  t.erase(std::unique(t.begin(), t.end(), [end](double a, double b) { return std::abs(a - b) <= 1e-12 * end; }),
+          t.end());
+  return t;
+}
+
+bool wants(const OutputConfig& out, std::string_view name) {
+  return std::find(out.fields.begin(), out.fields.end(), name) != out.fields.end();
+}
+
+/// The fields of one output, owned here so that the views stay valid while written.
+struct OutputFields {
+  std::vector<double> temperature, displacement, stress, eqps, liquid_fraction, active_law, velocity, mass_scaling;
+  std::vector<FieldView> nodes, cells;
+
+  void collect(const Simulation& sim, const OutputConfig& out) {
+    const Model& m = sim.model();
+    nodes.clear();
+    cells.clear();
+    if (wants(out, "temperature")) {
+      temperature = m.T;
+      nodes.push_back({"temperature", 1, temperature});
+    }
+    if (wants(out, "displacement")) {
+      displacement = m.u;
+      nodes.push_back({"displacement", 3, displacement});
+    }
+    if (wants(out, "velocity")) {
+      velocity = m.v;
+      nodes.push_back({"velocity", 3, velocity});
+    }
+    if (wants(out, "stress")) {
+      stress = sim.cell_stress();
+      cells.push_back({"stress", 6, stress});
+    }
+    gather_point_outputs(m, eqps, active_law);
+    if (wants(out, "equivalent_plastic_strain")) cells.push_back({"equivalent_plastic_strain", 1, eqps});
+    if (wants(out, "active_law")) cells.push_back({"active_law", 1, active_law});
+    if (wants(out, "liquid_fraction")) {
+      liquid_fraction = sim.cell_liquid_fraction();
+      cells.push_back({"liquid_fraction", 1, liquid_fraction});
+    }
+    if (wants(out, "mass_scaling")) {
+      mass_scaling.assign(m.num_cells, 1.0);
+      for (const Block& b : m.blocks)
+        for (int c = 0; c < b.num_cells(); ++c) mass_scaling[b.first_cell + c] = b.scaled_density[c] / b.density;
+      cells.push_back({"mass_scaling", 1, mass_scaling});
+    }
+  }
+};
+
+}  // namespace
+
+std::string RunSummary::to_json() const {
+  return fmt::format(
+      "{{\n"
+      "  \"status\": \"{}\",\n"
+      "  \"steps\": {},\n  \"thermal_substeps\": {},\n  \"end_time\": {:.17g},\n  \"wall_s\": {:.6g},\n"
+      "  \"elements\": {},\n  \"nodes\": {},\n  \"dofs\": {},\n  \"ranks\": {},\n"
+      "  \"ns_per_element_step\": {:.6g},\n  \"peak_rss_mb\": {:.6g},\n"
+      "  \"max_kinetic_to_strain_energy_ratio\": {:.6g},\n  \"max_added_mass_ratio\": {:.6g},\n"
+      "  \"energy\": {{\n    \"kinetic_J\": {:.9g},\n    \"strain_J\": {:.9g},\n    \"hourglass_J\": {:.9g},\n"
+      "    \"plastic_work_J\": {:.9g},\n    \"boundary_heat_J\": {:.9g},\n    \"stored_enthalpy_change_J\": {:.9g}\n  }}\n"
+      "}}\n",
+      status, steps, thermal_substeps, end_time, wall_s, elements, nodes, dofs, ranks, ns_per_element_step,
+      peak_rss_mb, energy.max_ke_se_ratio, energy.max_added_mass_ratio, energy.kinetic, energy.strain,
+      energy.hourglass, energy.plastic_work, energy.boundary_heat, energy.stored_enthalpy_change);
+}
+
+RunSummary Simulation::run(const RunOptions& opt) {
+  using clock = std::chrono::steady_clock;
+  const bool root = comm_.is_root();
+  const TimeControl& tc = deck_.time;
+  initialize();
+  if (!opt.restart_dir.empty()) read_checkpoint(opt.restart_dir / "checkpoint.bin");
+  const double end = opt.stop_time > 0.0 ? std::min(opt.stop_time, tc.end_time) : tc.end_time;
+  std::vector<double> outs = output_times(deck_.output, tc.end_time);
+  if (opt.stop_time > 0.0 && opt.stop_time < tc.end_time) outs.push_back(opt.stop_time);
+  std::sort(outs.begin(), outs.end());
+  std::size_t next_out = 0;
+  while (next_out < outs.size() && outs[next_out] <= time_ * (1.0 + 1e-12)) ++next_out;
+
+  std::optional<ResultsWriter> writer;
+  std::optional<LineProbes> probes;
+  if (!opt.output_dir.empty()) {
+    writer.emplace(opt.output_dir, mesh_, comm_);
+    if (!deck_.output.probes.empty()) probes.emplace(mesh_, deck_.output.probes);
+  }
+  OutputFields fields;
+  int output_index = 0;
+  auto write_output = [&]() {
+    if (!writer) return;
+    fields.collect(*this, deck_.output);
+    writer->write_step(time_, fields.nodes, fields.cells);
+    if (probes && root) probes->write(opt.output_dir, output_index, time_, fields.nodes, fields.cells);
+    ++output_index;
+  };
+  // Snapshot for "the last good state" on failure, refreshed every 100 steps and at each output.
+  Model snapshot_model;
+  double snapshot_time = time_;
+  bool have_snapshot = false;
+
+  interrupt_requested = 0;
+  auto previous_handler = std::signal(SIGINT, on_sigint);
+  RunSummary sum;
+  const auto wall0 = clock::now();
+  auto last_progress = wall0;
+  const long steps0 = steps_;
+  const double t0 = time_;
+  double next_checkpoint = tc.checkpoint_every > 0.0 ? (std::floor(time_ / tc.checkpoint_every) + 1.0) * tc.checkpoint_every : 1e300;
+  bool warned_ratio = false;
+  try {
+    while (time_ < end * (1.0 - 1e-14) && next_out < outs.size()) {
+      if (interrupt_requested) {
+        sum.interrupted = true;
+        sum.status = "interrupted";
+        break;
+      }
+      if (steps_ % 100 == 0) {
+        snapshot_model = model_;
+        snapshot_time = time_;
+        have_snapshot = true;
+      }
+      step(outs[next_out]);
+      if (time_ >= outs[next_out] * (1.0 - 1e-14)) {
+        write_output();
+        ++next_out;
+      }
+      if (time_ >= next_checkpoint && !opt.output_dir.empty()) {
+        write_checkpoint(opt.output_dir / "checkpoint.bin");
+        next_checkpoint += tc.checkpoint_every;
+      }
+      if (!warned_ratio && time_ >= 0.01 * tc.end_time &&
+          energy_.kinetic > tc.energy_ratio_warning * (energy_.strain + energy_.plastic_work) &&
+          energy_.strain + energy_.plastic_work > 0.0) {
+        warned_ratio = true;
+        if (root)
+          std::fprintf(stderr,
+                       "meniscus: warning: kinetic/strain energy ratio %.3g exceeds %.3g at t = %.6g s: inertia is "
+                       "no longer negligible; lower time.target_dt\n",
+                       energy_.kinetic / (energy_.strain + energy_.plastic_work), tc.energy_ratio_warning, time_);
+      }
+      if (opt.progress && root && (steps_ & 63) == 0) {
+        const auto now = clock::now();
+        const double since = std::chrono::duration<double>(now - last_progress).count();
+        if (since >= tc.progress_interval) {
+          last_progress = now;
+          const double el = std::chrono::duration<double>(now - wall0).count();
+          const double eta = time_ > t0 ? el * (end - time_) / (time_ - t0) : 0.0;
+          const double se = energy_.strain + energy_.plastic_work;
+          std::printf("  t %-10.5g s (%5.1f%%)  step %-9ld dt %.3e s [%s]  KE/SE %.2e  added mass %.3g  ETA %.0f s\n",
+                      time_, 100.0 * time_ / end, steps_, dt_prev_, dt_control_.c_str(),
+                      se > 0 ? energy_.kinetic / se : 0.0, energy_.added_mass_ratio, eta);
+          std::fflush(stdout);
+        }
+      }
+    }
+  } catch (const NumericalError& e) {
+    std::signal(SIGINT, previous_handler);
+    if (writer && have_snapshot) {
+      std::swap(model_, snapshot_model);
+      const double t_fail = time_;
+      time_ = snapshot_time;
+      write_output();
+      writer->close();
+      time_ = t_fail;
+      std::swap(model_, snapshot_model);
+      sum.status = std::string("failed: ") + e.what();
+      if (root) {
+        std::ofstream(opt.output_dir / "summary.json") << sum.to_json();
+        std::fprintf(stderr, "meniscus: wrote the last good state (t = %.9g s) to %s\n", snapshot_time,
+                     (opt.output_dir / "results.h5").c_str());
+      }
+    }
+    throw;
+  }
+  std::signal(SIGINT, previous_handler);
+  const double wall = std::chrono::duration<double>(clock::now() - wall0).count();
+  if (sum.interrupted) write_output();
+  if (!opt.output_dir.empty() && (sum.interrupted || opt.stop_time > 0.0 || tc.checkpoint_every > 0.0))
+    write_checkpoint(opt.output_dir / "checkpoint.bin");
+  if (writer) writer->close();
+
+  sum.steps = steps_;
+  sum.thermal_substeps = thermal_substeps_;
+  sum.end_time = time_;
+  sum.wall_s = wall;
+  sum.elements = model_.num_cells;
+  sum.nodes = model_.num_nodes;
+  sum.dofs = model_.num_nodes * (model_.dim + 1) + (model_.out_of_plane.active ? 1 : 0);
+  sum.ranks = comm_.size();
+  const long run_steps = steps_ - steps0;
+  sum.ns_per_element_step = run_steps > 0 ? wall * 1e9 / (static_cast<double>(run_steps) * model_.num_cells) : 0.0;
+  sum.peak_rss_mb = peak_rss_mb();
+  sum.energy = energy_;
+  if (root && !opt.output_dir.empty()) std::ofstream(opt.output_dir / "summary.json") << sum.to_json();
+  return sum;
+}
+
+}  // namespace meniscus
