@@ -113,9 +113,10 @@ RunSummary Simulation::run(const RunOptions& opt) {
   initialize();
   if (!opt.restart_dir.empty()) read_checkpoint(opt.restart_dir / "checkpoint.bin");
   const double end = opt.stop_time > 0.0 ? std::min(opt.stop_time, tc.end_time) : tc.end_time;
-  std::vector<double> outs = output_times(deck_.output, tc.end_time);
-  if (opt.stop_time > 0.0 && opt.stop_time < tc.end_time) outs.push_back(opt.stop_time);
-  std::sort(outs.begin(), outs.end());
+  const bool stopping_early = opt.stop_time > 0.0 && opt.stop_time < tc.end_time;
+  // A stop time ends the run at the first step boundary past it (never by shortening a step), so that a
+  // restart from its checkpoint repeats the uninterrupted step sequence bit for bit.
+  const std::vector<double> outs = output_times(deck_.output, tc.end_time);
   std::size_t next_out = 0;
   while (next_out < outs.size() && outs[next_out] <= time_ * (1.0 + 1e-12)) ++next_out;
 
@@ -149,7 +150,7 @@ RunSummary Simulation::run(const RunOptions& opt) {
   double next_checkpoint = tc.checkpoint_every > 0.0 ? (std::floor(time_ / tc.checkpoint_every) + 1.0) * tc.checkpoint_every : 1e300;
   bool warned_ratio = false;
   try {
-    while (time_ < end * (1.0 - 1e-14) && next_out < outs.size()) {
+    while (next_out < outs.size() && (stopping_early ? time_ < end : time_ < end * (1.0 - 1e-14))) {
       if (interrupt_requested) {
         sum.interrupted = true;
         sum.status = "interrupted";
