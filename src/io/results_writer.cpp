@@ -1,0 +1,221 @@
+// SPDX-License-Identifier: MIT
+// results.h5 through the parallel HDF5 C API: every dataset is created collectively with its global size, and
+// each rank writes its hyperslab of rows [first, first + count) in one collective H5Dwrite. A rank with no
+// rows still takes part with an empty selection, as MPI-IO collective calls require.
+#include "meniscus/io/results_writer.hpp"
+
+#include <fmt/format.h>
+#include <hdf5.h>
+
+#include <algorithm>
+#include <stdexcept>
+#include <type_traits>
+#include <unordered_set>
+
+#include "meniscus/io/xdmf.hpp"
+
+namespace meniscus {
+namespace {
+
+static_assert(std::is_same_v<hid_t, std::int64_t>, "HDF5 ≥ 1.10 has 64-bit hid_t");
+
+hid_t check(hid_t id, const char* what) {
+  if (id < 0) throw std::runtime_error(fmt::format("HDF5: {} failed", what));
+  return id;
+}
+void check_status(herr_t status, const char* what) {
+  if (status < 0) throw std::runtime_error(fmt::format("HDF5: {} failed", what));
+}
+
+/// Closes an HDF5 id of any kind on scope exit.
+class Handle {
+ public:
+  explicit Handle(hid_t id) : id_(id) {}
+  ~Handle() {
+    if (id_ >= 0) H5Idec_ref(id_);
+  }
+  Handle(const Handle&) = delete;
+  Handle& operator=(const Handle&) = delete;
+  operator hid_t() const { return id_; }
+
+ private:
+  hid_t id_;
+};
+
+/// Creates dataset `name` of global_rows × components (1-D when components == 1) and writes this rank's rows.
+void write_rows(hid_t loc, const std::string& name, hid_t file_type, hid_t mem_type, const void* data,
+                std::int64_t global_rows, const RowRange& rows, int components, hid_t transfer) {
+  const int rank = components == 1 ? 1 : 2;
+  const hsize_t dims[2] = {static_cast<hsize_t>(global_rows), static_cast<hsize_t>(components)};
+  const Handle file_space(check(H5Screate_simple(rank, dims, nullptr), "H5Screate_simple"));
+  const Handle dataset(check(H5Dcreate2(loc, name.c_str(), file_type, file_space, H5P_DEFAULT, H5P_DEFAULT,
+                                        H5P_DEFAULT), name.c_str()));
+  const hsize_t start[2] = {static_cast<hsize_t>(rows.first), 0};
+  const hsize_t count[2] = {static_cast<hsize_t>(rows.count), static_cast<hsize_t>(components)};
+  const Handle mem_space(check(H5Screate_simple(rank, count, nullptr), "H5Screate_simple"));
+  if (rows.count > 0) {
+    check_status(H5Sselect_hyperslab(file_space, H5S_SELECT_SET, start, nullptr, count, nullptr), "hyperslab");
+  } else {
+    check_status(H5Sselect_none(file_space), "H5Sselect_none");
+    check_status(H5Sselect_none(mem_space), "H5Sselect_none");
+  }
+  static const double dummy = 0.0;  // HDF5 wants a non-null buffer even for an empty selection
+  check_status(H5Dwrite(dataset, mem_type, mem_space, file_space, transfer, data ? data : &dummy), name.c_str());
+}
+
+void write_scalar_attribute(hid_t loc, const char* name, double value) {
+  const Handle space(check(H5Screate(H5S_SCALAR), "H5Screate"));
+  const Handle attr(check(H5Acreate2(loc, name, H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT), name));
+  check_status(H5Awrite(attr, H5T_NATIVE_DOUBLE, &value), name);
+}
+
+/// A 1-D attribute of variable-length UTF-8 strings (h5py and h5dump read it as a list of str).
+void write_string_attribute(hid_t loc, const char* name, const std::vector<std::string>& values) {
+  const Handle type(check(H5Tcopy(H5T_C_S1), "H5Tcopy"));
+  check_status(H5Tset_size(type, H5T_VARIABLE), "H5Tset_size");
+  check_status(H5Tset_cset(type, H5T_CSET_UTF8), "H5Tset_cset");
+  const hsize_t n = values.size();
+  const Handle space(check(H5Screate_simple(1, &n, nullptr), "H5Screate_simple"));
+  const Handle attr(check(H5Acreate2(loc, name, type, space, H5P_DEFAULT, H5P_DEFAULT), name));
+  std::vector<const char*> ptrs;
+  for (const auto& v : values) ptrs.push_back(v.c_str());
+  check_status(H5Awrite(attr, type, ptrs.data()), name);
+}
+
+RowRange resolve(const RowRange& r, std::int64_t local_total, const Communicator& comm) {
+  if (r.count >= 0) return r;
+  return comm.is_root() ? RowRange{0, local_total} : RowRange{0, 0};
+}
+
+/// A field holds either just the rows this rank writes or every local row (owned first, then ghosts).
+void check_fields(std::span<const FieldView> fields, std::int64_t rows, std::int64_t local_rows, const char* where,
+                  std::unordered_set<std::string>& names) {
+  for (const auto& f : fields) {
+    const std::string name(f.name);
+    if (name.empty() || name.find('/') != std::string::npos || name.find('"') != std::string::npos)
+      throw std::invalid_argument(fmt::format("results: bad field name '{}'", name));
+    if (!names.insert(name).second) throw std::invalid_argument(fmt::format("results: field '{}' given twice", name));
+    const auto n = static_cast<std::int64_t>(f.values.size());
+    if (f.components < 1 || (n != rows * f.components && n != local_rows * f.components))
+      throw std::invalid_argument(fmt::format("results: {} field '{}' has {} values, expected {} (or {}) rows × {}",
+                                              where, name, n, rows, local_rows, f.components));
+  }
+}
+
+}  // namespace
+
+ResultsWriter::ResultsWriter(const std::filesystem::path& dir, const Mesh& mesh, const Communicator& comm,
+                             const OutputPartition& partition)
+    : dir_(dir), comm_(comm), kind_(mesh.kind), local_nodes_(mesh.num_nodes()), local_cells_(mesh.num_cells()) {
+  nodes_ = resolve(partition.nodes, mesh.num_nodes(), comm_);
+  cells_ = resolve(partition.cells, mesh.num_cells(), comm_);
+  if (nodes_.count > mesh.num_nodes() || cells_.count > mesh.num_cells())
+    throw std::invalid_argument("results: the partition asks for more rows than the mesh has");
+  if (!partition.global_node_ids.empty() && static_cast<int>(partition.global_node_ids.size()) != mesh.num_nodes())
+    throw std::invalid_argument("results: global_node_ids must have one entry per mesh node");
+  // Exact in a double below 2^53 rows; the Communicator offers only double reductions.
+  global_nodes_ = static_cast<std::int64_t>(comm_.sum(static_cast<double>(nodes_.count)));
+  global_cells_ = static_cast<std::int64_t>(comm_.sum(static_cast<double>(cells_.count)));
+
+  if (comm_.is_root()) std::filesystem::create_directories(dir_);
+  comm_.barrier();
+  const Handle fapl(check(H5Pcreate(H5P_FILE_ACCESS), "H5Pcreate"));
+  check_status(H5Pset_fapl_mpio(fapl, comm_.raw(), MPI_INFO_NULL), "H5Pset_fapl_mpio");
+  const std::string path = (dir_ / "results.h5").string();
+  file_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
+  if (file_ < 0) throw std::runtime_error(fmt::format("HDF5: cannot create {}", path));
+  transfer_ = check(H5Pcreate(H5P_DATASET_XFER), "H5Pcreate");
+  check_status(H5Pset_dxpl_mpio(transfer_, H5FD_MPIO_COLLECTIVE), "H5Pset_dxpl_mpio");
+  write_mesh(mesh, partition.global_node_ids);
+  const Handle steps(check(H5Gcreate2(file_, "steps", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "steps"));
+  check_status(H5Fflush(file_, H5F_SCOPE_GLOBAL), "H5Fflush");
+}
+
+ResultsWriter::~ResultsWriter() {
+  try {
+    close();
+  } catch (...) {
+    // A destructor must not throw; close() explicitly to see the error.
+  }
+}
+
+void ResultsWriter::write_mesh(const Mesh& mesh, std::span<const std::int64_t> global_node_ids) {
+  const Handle g(check(H5Gcreate2(file_, "mesh", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "mesh"));
+  const int npc = nodes_per_cell(mesh.kind);
+
+  write_rows(g, "coordinates", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, mesh.coordinates.data(), global_nodes_, nodes_,
+             3, transfer_);
+  write_rows(g, "node_source_id", H5T_STD_I64LE, H5T_NATIVE_INT64, mesh.node_source_ids.data(), global_nodes_,
+             nodes_, 1, transfer_);
+
+  std::vector<std::int64_t> connectivity, source_ids;
+  std::vector<std::int32_t> block_ids;
+  connectivity.reserve(static_cast<std::size_t>(cells_.count * npc));
+  for (std::size_t b = 0; b < mesh.blocks.size(); ++b) {
+    const auto& block = mesh.blocks[b];
+    for (int c = 0; c < block.num_cells(mesh.kind); ++c) {
+      if (static_cast<std::int64_t>(block_ids.size()) == cells_.count) break;
+      for (int a = 0; a < npc; ++a) {
+        const std::int32_t local = block.cells_to_nodes[c * npc + a];
+        connectivity.push_back(global_node_ids.empty() ? nodes_.first + local : global_node_ids[local]);
+      }
+      source_ids.push_back(c < static_cast<int>(block.source_ids.size()) ? block.source_ids[c] : -1);
+      block_ids.push_back(static_cast<std::int32_t>(b));
+    }
+  }
+  write_rows(g, "connectivity", H5T_STD_I64LE, H5T_NATIVE_INT64, connectivity.data(), global_cells_, cells_, npc,
+             transfer_);
+  write_rows(g, "block_id", H5T_STD_I32LE, H5T_NATIVE_INT32, block_ids.data(), global_cells_, cells_, 1,
+             transfer_);
+  write_rows(g, "cell_source_id", H5T_STD_I64LE, H5T_NATIVE_INT64, source_ids.data(), global_cells_, cells_, 1,
+             transfer_);
+
+  std::vector<std::string> names;
+  for (const auto& b : mesh.blocks) names.push_back(b.name);
+  write_string_attribute(g, "block_names", names);
+  write_string_attribute(g, "cell_kind", {to_string(mesh.kind)});
+  write_scalar_attribute(g, "dimension", mesh.dim());
+}
+
+void ResultsWriter::write_step(double time, std::span<const FieldView> node_fields,
+                               std::span<const FieldView> cell_fields) {
+  if (file_ < 0) throw std::logic_error("results: write_step after close");
+  std::unordered_set<std::string> names;
+  check_fields(node_fields, nodes_.count, local_nodes_, "node", names);
+  check_fields(cell_fields, cells_.count, local_cells_, "cell", names);
+
+  StepInfo step{time, fmt::format("/steps/{:06d}", steps_.size()), {}};
+  const Handle g(check(H5Gcreate2(file_, step.group.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                       step.group.c_str()));
+  write_scalar_attribute(g, "time", time);
+  for (const auto& f : node_fields) {
+    write_rows(g, std::string(f.name), H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, f.values.data(), global_nodes_, nodes_,
+               f.components, transfer_);
+    step.fields.push_back({std::string(f.name), f.components, false});
+  }
+  for (const auto& f : cell_fields) {
+    write_rows(g, std::string(f.name), H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, f.values.data(), global_cells_, cells_,
+               f.components, transfer_);
+    step.fields.push_back({std::string(f.name), f.components, true});
+  }
+  check_status(H5Fflush(file_, H5F_SCOPE_GLOBAL), "H5Fflush");
+  steps_.push_back(std::move(step));
+  write_xdmf();
+}
+
+void ResultsWriter::close() {
+  if (file_ < 0) return;
+  H5Pclose(transfer_);
+  const herr_t status = H5Fclose(file_);
+  file_ = transfer_ = -1;
+  check_status(status, "H5Fclose");
+  write_xdmf();
+}
+
+void ResultsWriter::write_xdmf() const {
+  if (!comm_.is_root()) return;
+  XdmfMesh mesh{"results.h5", kind_, global_nodes_, global_cells_};
+  write_xdmf_file(dir_ / "results.xdmf", mesh, steps_);
+}
+
+}  // namespace meniscus
