@@ -1,0 +1,4 @@
+meniscus_add_test(NAME test_material_bounded_newton SOURCES test_bounded_newton.cpp LIBS meniscus_material LABELS material)
+meniscus_add_test(NAME test_material_steel_properties SOURCES test_steel_properties.cpp LIBS meniscus_material LABELS material)
+meniscus_add_test(NAME test_material_creep_laws SOURCES test_creep_laws.cpp LIBS meniscus_material LABELS material)
+meniscus_add_test(NAME test_material_point SOURCES test_material_point.cpp LIBS meniscus_material LABELS material)
