@@ -163,6 +163,7 @@ Model build_model(const Deck& deck, const Mesh& mesh) {
       throw InputError("mesh node " + std::to_string(mesh.node_source_ids.empty() ? i : mesh.node_source_ids[i]) +
                        " belongs to no block of the deck (every cell group must have a [[block]])");
   m.mass = m.mass_physical;
+  m.mass_previous = m.mass_physical;
   m.out_of_plane.active = any_gps;
 
   m.T.assign(m.num_nodes, deck.initial.temperature);

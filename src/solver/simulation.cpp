@@ -72,8 +72,10 @@ double Simulation::choose_step(double dt_max) {
       const MassScalingReport r = scale_masses(model_, tc.target_dt, f, tc.bulk_viscosity);
       energy_.added_mass_ratio = r.added_mass_ratio();
       steps_since_scaling_ = 0;
-      // The limit scales with √ρ, which the new densities just restored for every cell.
+      // The limit scales with √ρ, which the new densities just restored for every cell; a^n must use the
+      // new masses too, or a newly stiff cell (a freshly solidified one) kicks its light nodes apart.
       dt_mech = tc.target_dt;
+      compute_accelerations(tc.target_dt);
     }
     dt = std::min(tc.target_dt, dt_mech);
     dt_control_ = "target";

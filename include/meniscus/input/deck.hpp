@@ -85,6 +85,7 @@ struct BlockConfig {
   PlaneMode plane = PlaneMode::generalized_plane_strain;  ///< 2D only
   double hourglass_stiffness = 0.05;  ///< Flanagan–Belytschko coefficient (reduced integration only)
   bool skip_liquid = true;            ///< no mechanics work in cells whose every node is above the liquidus
+  bool plane_given = false;           ///< the deck set `plane` itself (refused on a 3D mesh)
 };
 
 // ---------------------------------------------------------------- initial and boundary conditions

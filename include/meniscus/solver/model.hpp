@@ -121,6 +121,7 @@ struct Model {
   std::vector<double> u, v, a, f;  ///< m, m/s (at n−½ / n+½), m/s², N
   std::vector<double> mass;        ///< scaled lumped mass per node, kg
   std::vector<double> mass_physical;
+  std::vector<double> mass_previous;  ///< scratch of the mass-scaling pass (momentum conservation)
   std::vector<std::uint8_t> dof_constrained;  ///< per dof: 1 when a kinematic BC controls it
 
   // Thermal.

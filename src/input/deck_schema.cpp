@@ -1,0 +1,314 @@
+// SPDX-License-Identifier: MIT
+// The deck schema: the single declaration of every key (see deck_schema.hpp), and the docs generated from it.
+//
+// Defaults here must equal the member initialisers in deck.hpp; test_input checks that a minimal deck parses
+// into default-constructed structs wherever it gives no value.
+#include "meniscus/input/deck_schema.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace meniscus {
+namespace {
+
+constexpr double inf = std::numeric_limits<double>::infinity();
+constexpr Range any{};
+constexpr Range positive{0.0, inf, true, false};
+constexpr Range non_negative{0.0, inf, false, false};
+constexpr Range unit_interval{0.0, 1.0, false, false};
+constexpr Range at_least(double lo) { return Range{lo, inf, false, false}; }
+
+using K = KeyType;
+using N = Need;
+
+// clang-format off
+constexpr KeyDescriptor schema[] = {
+  // ------------------------------------------------------------------ mesh
+  {"mesh", K::section, N::required, "", "", any, "",
+   "The mesh: a gmsh file whose physical groups name the cell blocks, facet sets and node sets the deck refers to."},
+  {"mesh.file", K::string, N::required, "", "", any, "",
+   "A `.msh` (format 4) or `.geo` file, relative to the deck's folder. A `.geo` is meshed when the run starts."},
+  {"mesh.scale", K::real, N::optional, "1.0", "", positive, "",
+   "Coordinates are multiplied by this (1e-3 for a mesh drawn in mm)."},
+  {"mesh.parameters", K::section, N::optional, "", "", any, "",
+   "Overrides of the `.geo` file's `DefineNumber` values, by name: `parameters = { h = 1.0e-4, L = 0.03 }`."},
+  {"mesh.parameters.*", K::real, N::optional, "", "", any, "",
+   "One `DefineNumber` value, in the `.geo` file's units."},
+
+  // ------------------------------------------------------------------ materials
+  {"material", K::section, N::required, "", "", any, "",
+   "One table `[material.NAME]` per material; blocks refer to materials by NAME."},
+  {"material.*", K::section, N::optional, "", "", any, "",
+   "A material. Property tables are `{ T = [...], value = [...] }` in °C with T strictly increasing (held "
+   "constant outside); a plain number is a constant."},
+  {"material.*.model", K::choice, N::optional, "\"elastic_plastic\"", "", any, "elastic_plastic|steel",
+   "`elastic_plastic`: every property from the deck, rate-independent J2 with `yield_stress`. `steel`: the "
+   "plain-carbon steel models; every property not given is generated from the steel specification."},
+  {"material.*.density", K::real, N::conditional, "", "kg/m³", positive, "",
+   "Constant density (mass is conserved in the Lagrangian frame). Required for elastic_plastic."},
+  {"material.*.conductivity", K::temperature_table, N::conditional, "", "W/(m K)", positive, "",
+   "Thermal conductivity. Required for elastic_plastic."},
+  {"material.*.specific_heat", K::temperature_table, N::conditional, "", "J/(kg K)", positive, "",
+   "Specific heat without latent heat. With `latent_heat`, `solidus` and `liquidus` it builds the enthalpy "
+   "table exactly (piecewise linear cp is integrated exactly, latent heat released linearly between solidus and "
+   "liquidus). Give either this or `enthalpy` (elastic_plastic)."},
+  {"material.*.latent_heat", K::real, N::conditional, "", "J/kg", non_negative, "",
+   "Latent heat of solidification, also used by the thermal stable step (paper eq. 19). Required for "
+   "elastic_plastic."},
+  {"material.*.solidus", K::real, N::conditional, "", "°C", any, "",
+   "Solidus temperature. Required for elastic_plastic, and for steel without a grade."},
+  {"material.*.liquidus", K::real, N::conditional, "", "°C", any, "",
+   "Liquidus temperature, greater than the solidus. Required for elastic_plastic, and for steel without a grade."},
+  {"material.*.enthalpy", K::temperature_table, N::optional, "", "J/kg", any, "",
+   "Enthalpy including latent heat, strictly increasing; the alternative to `specific_heat`. It must cover "
+   "every temperature the run reaches (it is held constant outside)."},
+  {"material.*.liquid_fraction", K::temperature_table, N::optional, "", "", unit_interval, "",
+   "Liquid fraction. Default: linear from 0 at the solidus to 1 at the liquidus."},
+  {"material.*.youngs_modulus", K::temperature_table, N::conditional, "", "Pa", positive, "",
+   "Young's modulus. Required for elastic_plastic."},
+  {"material.*.poisson_ratio", K::temperature_table, N::conditional, "", "", Range{-1.0, 0.5, true, true}, "",
+   "Poisson's ratio. Required for elastic_plastic."},
+  {"material.*.expansion", K::real, N::conditional, "", "1/K", any, "",
+   "Secant thermal expansion coefficient α: thermal_strain(T) = α (min(T, solidus) − reference_temperature), "
+   "frozen above the solidus. Give either this or `thermal_strain` (elastic_plastic)."},
+  {"material.*.reference_temperature", K::real, N::optional, "", "°C", any, "",
+   "Temperature of zero thermal strain. Default: the solidus."},
+  {"material.*.thermal_strain", K::temperature_table, N::optional, "", "", any, "",
+   "Linear thermal strain, used as given; the alternative to `expansion`."},
+  {"material.*.yield_stress", K::temperature_table, N::conditional, "", "Pa", positive, "",
+   "Yield stress of the elastic-perfectly-plastic model. Required for elastic_plastic, refused for steel."},
+  {"material.*.grade", K::string, N::optional, "", "", any, "",
+   "steel: a preset of the steel specification (e.g. `paper_0.27C`) applied before the other keys."},
+  {"material.*.carbon", K::real, N::optional, "0.27", "wt%", Range{0.0, 2.0, true, false}, "",
+   "steel: carbon content."},
+  {"material.*.liquid_yield_stress", K::real, N::optional, "0.01e6", "Pa", positive, "",
+   "steel: yield stress of the near-zero-strength J2 model above the solidus."},
+  {"material.*.ferrite_switch", K::real, N::optional, "0.1", "", unit_interval, "",
+   "steel: the δ-ferrite law acts where the (δ+α) share of the solid exceeds this."},
+  {"material.*.ferrite_fraction", K::temperature_table, N::optional, "", "", unit_interval, "",
+   "steel: (δ+α) share of the solid. Default: from the steel specification."},
+
+  // ------------------------------------------------------------------ blocks
+  {"block", K::section_array, N::required, "", "", any, "",
+   "`[[block]]`: one per cell group of the mesh, giving its material and element options."},
+  {"block[].group", K::string, N::required, "", "", any, "",
+   "A physical group of the mesh dimension (cells)."},
+  {"block[].material", K::string, N::required, "", "", any, "",
+   "NAME of a `[material.NAME]` table."},
+  {"block[].integration", K::choice, N::optional, "\"reduced\"", "", any, "full|reduced",
+   "`full`: 2×2(×2) Gauss points. `reduced`: one point with Flanagan–Belytschko hourglass control (the paper "
+   "found full integration under-predicts the surface stress)."},
+  {"block[].plane", K::choice, N::optional, "\"generalized_plane_strain\"", "", any,
+   "plane_strain|generalized_plane_strain",
+   "2D meshes only: the out-of-plane condition (refused on a 3D mesh)."},
+  {"block[].hourglass_stiffness", K::real, N::optional, "0.05", "", unit_interval, "",
+   "Flanagan–Belytschko hourglass coefficient (reduced integration only)."},
+  {"block[].skip_liquid", K::boolean, N::optional, "true", "", any, "",
+   "Skip the mechanics of cells whose every node is above the liquidus."},
+
+  // ------------------------------------------------------------------ initial conditions
+  {"initial", K::section, N::optional, "", "", any, "", "Initial conditions."},
+  {"initial.temperature", K::real, N::optional, "20.0", "°C", any, "", "Uniform initial temperature."},
+
+  // ------------------------------------------------------------------ boundary conditions
+  {"thermal_bc", K::section_array, N::optional, "", "", any, "",
+   "`[[thermal_bc]]`: a thermal boundary condition. Surfaces without one are insulated."},
+  {"thermal_bc[].group", K::string, N::required, "", "", any, "",
+   "A facet set (flux, convection) or any node set (temperature)."},
+  {"thermal_bc[].type", K::choice, N::required, "", "", any, "temperature|flux|convection",
+   "`temperature`: prescribed nodal temperature. `flux`: heat flux into the body. `convection`: "
+   "q = h(T) (ambient − T)."},
+  {"thermal_bc[].value", K::time_table, N::conditional, "", "°C or W/m²", any, "",
+   "Temperature (temperature) or flux into the body (flux) vs time in s. Required for those types."},
+  {"thermal_bc[].h", K::temperature_table, N::conditional, "", "W/(m² K)", non_negative, "",
+   "Heat transfer coefficient vs surface temperature. Required for convection."},
+  {"thermal_bc[].ambient", K::real, N::conditional, "", "°C", any, "",
+   "Sink temperature. Required for convection."},
+  {"mechanical_bc", K::section_array, N::optional, "", "", any, "",
+   "`[[mechanical_bc]]`: a mechanical boundary condition. Surfaces without one are traction free."},
+  {"mechanical_bc[].group", K::string, N::required, "", "", any, "",
+   "Any node set (fixed, displacement, velocity, tie) or a facet set (pressure)."},
+  {"mechanical_bc[].type", K::choice, N::required, "", "", any, "fixed|displacement|velocity|tie|pressure",
+   "`fixed`: zero displacement. `displacement`, `velocity`: prescribed vs time. `tie`: the nodes share one "
+   "displacement (generalized plane strain by coupling, as in the paper). `pressure`: normal load."},
+  {"mechanical_bc[].components", K::choice_list, N::conditional, "", "", any, "x|y|z",
+   "Constrained components; required except for pressure (a symmetry plane is `fixed` on its normal)."},
+  {"mechanical_bc[].value", K::time_table, N::conditional, "", "m, m/s or Pa", any, "",
+   "Displacement, velocity or pressure (positive pushes inwards) vs time in s. Required for those types, "
+   "refused for fixed and tie."},
+
+  // ------------------------------------------------------------------ time control
+  {"time", K::section, N::required, "", "", any, "", "Time control of the explicit integration."},
+  {"time.end", K::real, N::required, "", "s", positive, "", "End time."},
+  {"time.target_dt", K::real, N::optional, "0.0", "s", non_negative, "",
+   "When > 0, variable mass scaling raises nodal masses so that the mechanical step reaches this."},
+  {"time.fixed_dt", K::real, N::optional, "0.0", "s", non_negative, "",
+   "When > 0, forces this step without mass scaling; refused above the stable limit. Exclusive with target_dt."},
+  {"time.mass_scaling_interval", K::integer, N::optional, "100", "steps", at_least(1), "",
+   "Steps between recomputations of the scaled masses."},
+  {"time.safety_factor", K::real, N::optional, "0.9", "", Range{0.0, 1.0, true, false}, "",
+   "Applied to every stability limit."},
+  {"time.thermal_subcycling", K::boolean, N::optional, "true", "", any, "",
+   "Take thermal sub-steps inside one mechanical step when the thermal limit is lower."},
+  {"time.bulk_viscosity", K::real, N::optional, "0.06", "", non_negative, "",
+   "Linear bulk viscosity coefficient (damps volumetric ringing)."},
+  {"time.energy_ratio_warning", K::real, N::optional, "0.05", "", positive, "",
+   "Warn when kinetic / strain energy exceeds this (the paper keeps it below 5 %)."},
+  {"time.checkpoint_every", K::real, N::optional, "0.0", "s", non_negative, "",
+   "Simulated time between checkpoints; 0 writes one only on SIGINT or failure."},
+  {"time.progress_interval", K::real, N::optional, "1.0", "s (wall)", non_negative, "",
+   "Wall-clock time between progress lines."},
+
+  // ------------------------------------------------------------------ output
+  {"output", K::section, N::optional, "", "", any, "", "What is written, and when."},
+  {"output.interval", K::real, N::optional, "0.0", "s", non_negative, "",
+   "Simulated time between field outputs; 0 writes only at `times` and at the end."},
+  {"output.times", K::real_list, N::optional, "[]", "s", non_negative, "",
+   "Output times, strictly increasing and not past time.end; the step is shortened to land on them."},
+  {"output.fields", K::choice_list, N::optional,
+   "[\"temperature\", \"displacement\", \"stress\", \"equivalent_plastic_strain\", \"liquid_fraction\"]", "", any,
+   "temperature|displacement|velocity|stress|strain|equivalent_plastic_strain|liquid_fraction|active_law|"
+   "mass_ratio",
+   "Fields written to HDF5."},
+  {"output.probe", K::section_array, N::optional, "", "", any, "",
+   "`[[output.probe]]`: values sampled along a line at every output."},
+  {"output.probe[].name", K::string, N::required, "", "", any, "", "Unique name (the CSV file name)."},
+  {"output.probe[].start", K::point, N::required, "", "m", any, "", "First point, [x, y] or [x, y, z]."},
+  {"output.probe[].end", K::point, N::required, "", "m", any, "", "Last point."},
+  {"output.probe[].points", K::integer, N::optional, "2", "", at_least(2), "", "Number of points, ends included."},
+};
+// clang-format on
+
+std::string_view parent_of(std::string_view pattern) {
+  const auto dot = pattern.rfind('.');
+  if (dot == std::string_view::npos) return {};
+  std::string_view p = pattern.substr(0, dot);
+  return p;
+}
+
+std::string_view last_of(std::string_view pattern) {
+  const auto dot = pattern.rfind('.');
+  return dot == std::string_view::npos ? pattern : pattern.substr(dot + 1);
+}
+
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+std::string type_text(const KeyDescriptor& k) {
+  switch (k.type) {
+    case K::section: return "table";
+    case K::section_array: return "array of tables";
+    case K::string: return "string";
+    case K::real: return "number";
+    case K::integer: return "integer";
+    case K::boolean: return "boolean";
+    case K::choice: return "string";
+    case K::choice_list: return "array of strings";
+    case K::real_list: return "array of numbers";
+    case K::point: return "[x, y(, z)]";
+    case K::temperature_table: return "number or {T, value}";
+    case K::time_table: return "number or {t, value}";
+  }
+  return "";
+}
+
+std::string need_text(const KeyDescriptor& k) {
+  if (k.need == N::required) return "**required**";
+  if (k.need == N::conditional) return "see text";
+  if (!k.default_toml.empty()) return fmt::format("`{}`", k.default_toml);
+  return "—";
+}
+
+std::string allowed_text(const KeyDescriptor& k) {
+  if (!k.choices.empty()) {
+    std::string s;
+    std::string_view c = k.choices;
+    while (!c.empty()) {
+      const auto bar = c.find('|');
+      if (!s.empty()) s += ", ";
+      s += fmt::format("`{}`", c.substr(0, bar));
+      c = bar == std::string_view::npos ? std::string_view{} : c.substr(bar + 1);
+    }
+    return s;
+  }
+  return k.range.unbounded() ? "" : k.range.str();
+}
+
+}  // namespace
+
+std::string Range::str() const {
+  const bool has_lo = lo != -inf, has_hi = hi != inf;
+  if (has_lo && has_hi)
+    return fmt::format("{}{}, {}{}", lo_open ? "(" : "[", lo, hi, hi_open ? ")" : "]");
+  if (has_lo) return fmt::format("{} {}", lo_open ? ">" : "≥", lo);
+  if (has_hi) return fmt::format("{} {}", hi_open ? "<" : "≤", hi);
+  return "any";
+}
+
+std::span<const KeyDescriptor> deck_schema() { return schema; }
+
+const KeyDescriptor* find_key(std::string_view pattern) {
+  for (const auto& k : schema)
+    if (k.path == pattern) return &k;
+  return nullptr;
+}
+
+const KeyDescriptor* find_child_key(std::string_view parent, std::string_view key) {
+  const std::string prefix = parent.empty() ? std::string{} : std::string(parent) + ".";
+  if (const auto* k = find_key(prefix + std::string(key))) return k;
+  return find_key(prefix + "*");
+}
+
+std::string nearest_child_key(std::string_view parent, std::string_view key) {
+  std::string best;
+  std::size_t best_d = std::string::npos;
+  for (const auto& k : schema) {
+    if (parent_of(k.path) != parent) continue;
+    const std::string_view name = last_of(k.path);
+    if (name == "*") continue;
+    const std::size_t d = edit_distance(key, name);
+    if (d < best_d) best_d = d, best = std::string(name);
+  }
+  // A suggestion is only useful when it is close: at most a third of the letters differ.
+  return best_d <= std::max<std::size_t>(2, key.size() / 3) ? best : std::string{};
+}
+
+std::string deck_reference_markdown() {
+  std::string md;
+  for (const auto& k : schema) {
+    if (k.type == K::section || k.type == K::section_array) {
+      const bool top = parent_of(k.path).empty();
+      md += fmt::format("\n{} `{}`{}\n\n{}\n", top ? "###" : "####",
+                        k.type == K::section_array ? fmt::format("[[{}]]", k.path) : fmt::format("[{}]", k.path),
+                        k.need == N::required ? " (required)" : "", k.doc);
+      bool has_keys = false;
+      for (const auto& c : schema)
+        if (parent_of(c.path) == k.path || parent_of(c.path) == std::string(k.path) + "[]")
+          has_keys = has_keys || (c.type != K::section && c.type != K::section_array);
+      if (has_keys)
+        md += "\n| key | type | default | unit | allowed | meaning |\n|---|---|---|---|---|---|\n";
+      continue;
+    }
+    md += fmt::format("| `{}` | {} | {} | {} | {} | {} |\n", k.path, type_text(k), need_text(k), k.unit,
+                      allowed_text(k), k.doc);
+  }
+  return md;
+}
+
+}  // namespace meniscus

@@ -1,0 +1,210 @@
+// SPDX-License-Identifier: MIT
+// describe_deck: the resolved deck echoed as TOML at run start, every default and generated table included.
+//
+// The echo is itself a valid deck (the generated enthalpy, liquid fraction and thermal strain tables appear as
+// the explicit alternatives `enthalpy` and `thermal_strain`), so a run can be reproduced from its log; the
+// round trip parse → describe → parse is tested. Numbers are printed in shortest round-trip form, so nothing
+// is lost. Units come from the schema, as comments.
+#include <fmt/format.h>
+
+#include <cctype>
+#include <string>
+
+#include "meniscus/input/deck_schema.hpp"
+#include "meniscus/input/parse_deck.hpp"
+
+namespace meniscus {
+namespace {
+
+std::string num(double v) { return fmt::format("{}", v); }
+
+std::string str(std::string_view s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::string bare_or_quoted(std::string_view key) {
+  for (char c : key)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-')) return str(key);
+  return key.empty() ? str(key) : std::string(key);
+}
+
+std::string list(const std::vector<double>& v) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + num(v[i]);
+  return s + "]";
+}
+
+std::string table(const Table1D& t, std::string_view xname) {
+  if (t.is_constant()) return num(t.y().front());
+  return fmt::format("{{ {} = {}, value = {} }}", xname, list(t.x()), list(t.y()));
+}
+
+class Writer {
+ public:
+  void header(std::string_view h) { out_ += fmt::format("\n{}\n", h); }
+  /// key = value   # unit (from the schema pattern)
+  void line(std::string_view key, const std::string& value, std::string_view pattern) {
+    const KeyDescriptor* d = find_key(pattern);
+    line_with_unit(key, value, d ? d->unit : std::string_view{});
+  }
+  void line_with_unit(std::string_view key, const std::string& value, std::string_view unit) {
+    std::string l = fmt::format("{} = {}", key, value);
+    if (!unit.empty()) l = fmt::format("{:<40} # {}", l, unit);
+    out_ += l + "\n";
+  }
+  void comment(std::string_view text) { out_ += fmt::format("# {}\n", text); }
+  std::string take() { return std::move(out_); }
+
+ private:
+  std::string out_;
+};
+
+const char* name(Integration i) { return i == Integration::full ? "full" : "reduced"; }
+const char* name(PlaneMode p) { return p == PlaneMode::plane_strain ? "plane_strain" : "generalized_plane_strain"; }
+const char* name(ThermalBcKind k) {
+  return k == ThermalBcKind::temperature ? "temperature" : k == ThermalBcKind::flux ? "flux" : "convection";
+}
+const char* name(MechanicalBcKind k) {
+  switch (k) {
+    case MechanicalBcKind::fixed: return "fixed";
+    case MechanicalBcKind::displacement: return "displacement";
+    case MechanicalBcKind::velocity: return "velocity";
+    case MechanicalBcKind::tie: return "tie";
+    case MechanicalBcKind::pressure: return "pressure";
+  }
+  return "";
+}
+
+void write_material(Writer& w, const MaterialConfig& m) {
+  const bool steel = m.model == MaterialModel::steel;
+  w.header(fmt::format("[material.{}]", bare_or_quoted(m.name)));
+  w.line("model", str(steel ? "steel" : "elastic_plastic"), "material.*.model");
+  const auto tab = [&](std::string_view key, const Table1D& t) {
+    if (!t.empty()) w.line(key, table(t, "T"), fmt::format("material.*.{}", key));
+  };
+  const ThermalProperties& th = m.thermal;
+  w.line("density", num(th.density), "material.*.density");
+  tab("conductivity", th.conductivity);
+  w.line("latent_heat", num(th.latent_heat), "material.*.latent_heat");
+  w.line("solidus", num(th.solidus), "material.*.solidus");
+  w.line("liquidus", num(th.liquidus), "material.*.liquidus");
+  tab("enthalpy", th.enthalpy);
+  tab("liquid_fraction", th.liquid_fraction);
+  tab("youngs_modulus", m.elastic.youngs_modulus);
+  tab("poisson_ratio", m.elastic.poisson_ratio);
+  tab("thermal_strain", m.elastic.thermal_strain);
+  if (!steel) {
+    tab("yield_stress", m.yield_stress);
+    return;
+  }
+  w.line("carbon", num(m.steel.carbon), "material.*.carbon");
+  w.line("liquid_yield_stress", num(m.steel.liquid_yield_stress), "material.*.liquid_yield_stress");
+  w.line("ferrite_switch", num(m.steel.ferrite_switch), "material.*.ferrite_switch");
+  tab("ferrite_fraction", m.steel.ferrite_fraction);
+  if (m.steel.reference_temperature > -1e29)
+    w.line("reference_temperature", num(m.steel.reference_temperature), "material.*.reference_temperature");
+  else
+    w.comment("reference_temperature: the solidus");
+}
+
+}  // namespace
+
+std::string describe_deck(const Deck& deck) {
+  Writer w;
+  w.comment(fmt::format("Resolved deck {} (every default and generated table included)", deck.file.string()));
+
+  w.header("[mesh]");
+  w.line("file", str(deck.mesh.file.string()), "mesh.file");
+  w.line("scale", num(deck.mesh.scale), "mesh.scale");
+  if (!deck.mesh.parameters.empty()) {
+    std::string p = "{ ";
+    for (std::size_t i = 0; i < deck.mesh.parameters.size(); ++i)
+      p += fmt::format("{}{} = {}", i ? ", " : "", bare_or_quoted(deck.mesh.parameters[i].first),
+                       num(deck.mesh.parameters[i].second));
+    w.line("parameters", p + " }", "mesh.parameters");
+  }
+
+  for (const auto& m : deck.materials) write_material(w, m);
+
+  for (const auto& b : deck.blocks) {
+    w.header("[[block]]");
+    w.line("group", str(b.group), "block[].group");
+    w.line("material", str(b.material), "block[].material");
+    w.line("integration", str(name(b.integration)), "block[].integration");
+    if (b.plane_given)
+      w.line("plane", str(name(b.plane)), "block[].plane");
+    else
+      w.comment(fmt::format("plane = {} (default, 2D meshes only)", str(name(b.plane))));
+    w.line("hourglass_stiffness", num(b.hourglass_stiffness), "block[].hourglass_stiffness");
+    w.line("skip_liquid", b.skip_liquid ? "true" : "false", "block[].skip_liquid");
+  }
+
+  w.header("[initial]");
+  w.line("temperature", num(deck.initial.temperature), "initial.temperature");
+
+  for (const auto& bc : deck.thermal_bcs) {
+    w.header("[[thermal_bc]]");
+    w.line("group", str(bc.group), "thermal_bc[].group");
+    w.line("type", str(name(bc.kind)), "thermal_bc[].type");
+    if (bc.kind == ThermalBcKind::convection) {
+      w.line("h", table(bc.h, "T"), "thermal_bc[].h");
+      w.line("ambient", num(bc.ambient), "thermal_bc[].ambient");
+    } else {
+      w.line_with_unit("value", table(bc.value, "t"),
+                       bc.kind == ThermalBcKind::temperature ? "°C vs s" : "W/m² into the body vs s");
+    }
+  }
+  for (const auto& bc : deck.mechanical_bcs) {
+    w.header("[[mechanical_bc]]");
+    w.line("group", str(bc.group), "mechanical_bc[].group");
+    w.line("type", str(name(bc.kind)), "mechanical_bc[].type");
+    if (bc.kind != MechanicalBcKind::pressure) {
+      std::string c = "[";
+      for (int i = 0; i < 3; ++i)
+        if (bc.components[static_cast<std::size_t>(i)])
+          c += fmt::format("{}\"{}\"", c.size() > 1 ? ", " : "", "xyz"[i]);
+      w.line("components", c + "]", "mechanical_bc[].components");
+    }
+    if (bc.kind != MechanicalBcKind::fixed && bc.kind != MechanicalBcKind::tie)
+      w.line_with_unit("value", table(bc.value, "t"),
+                       bc.kind == MechanicalBcKind::displacement ? "m vs s"
+                       : bc.kind == MechanicalBcKind::velocity   ? "m/s vs s"
+                                                                 : "Pa vs s");
+  }
+
+  const TimeControl& t = deck.time;
+  w.header("[time]");
+  w.line("end", num(t.end_time), "time.end");
+  w.line_with_unit("target_dt", num(t.target_dt), t.target_dt > 0 ? "s, mass scaling on" : "s, mass scaling off");
+  w.line("fixed_dt", num(t.fixed_dt), "time.fixed_dt");
+  w.line("mass_scaling_interval", fmt::format("{}", t.mass_scaling_interval), "time.mass_scaling_interval");
+  w.line("safety_factor", num(t.safety_factor), "time.safety_factor");
+  w.line("thermal_subcycling", t.thermal_subcycling ? "true" : "false", "time.thermal_subcycling");
+  w.line("bulk_viscosity", num(t.bulk_viscosity), "time.bulk_viscosity");
+  w.line("energy_ratio_warning", num(t.energy_ratio_warning), "time.energy_ratio_warning");
+  w.line("checkpoint_every", num(t.checkpoint_every), "time.checkpoint_every");
+  w.line("progress_interval", num(t.progress_interval), "time.progress_interval");
+
+  const OutputConfig& o = deck.output;
+  w.header("[output]");
+  w.line("interval", num(o.interval), "output.interval");
+  w.line("times", list(o.times), "output.times");
+  std::string f = "[";
+  for (std::size_t i = 0; i < o.fields.size(); ++i) f += (i ? ", " : "") + str(o.fields[i]);
+  w.line("fields", f + "]", "output.fields");
+  for (const auto& p : o.probes) {
+    w.header("[[output.probe]]");
+    w.line("name", str(p.name), "output.probe[].name");
+    w.line("start", list({p.start[0], p.start[1], p.start[2]}), "output.probe[].start");
+    w.line("end", list({p.end[0], p.end[1], p.end[2]}), "output.probe[].end");
+    w.line("points", fmt::format("{}", p.points), "output.probe[].points");
+  }
+  return w.take();
+}
+
+}  // namespace meniscus

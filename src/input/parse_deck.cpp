@@ -1,0 +1,323 @@
+// SPDX-License-Identifier: MIT
+// parse_deck: TOML file → overrides → schema check → plain Deck structs with every table built.
+//
+// Order matters for the messages a user sees: syntax errors first, then overrides, then unknown keys anywhere
+// in the tree, then each section in deck order, then the checks that span sections (a block's material exists,
+// output times within time.end). Material tables that need the deck's whole temperature range (the enthalpy
+// table must cover every temperature the run can reach) are built last.
+#include "meniscus/input/parse_deck.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <fstream>
+#include <optional>
+
+#include "meniscus/core/error.hpp"
+#include "meniscus/input/material_tables.hpp"
+#include "toml_reader.hpp"
+
+#include "meniscus/material/steel_properties.hpp"
+
+namespace meniscus {
+namespace {
+
+using input_detail::Section;
+using input_detail::TomlReader;
+
+/// Deck inputs that become tables only once the deck's temperature range is known.
+struct PendingMaterial {
+  std::optional<Table1D> specific_heat;
+  std::optional<double> expansion;
+  std::optional<double> reference_temperature;
+};
+
+MeshConfig read_mesh(const TomlReader& r, const Section& root, const std::filesystem::path& deck_dir) {
+  const Section s = r.section(root, "mesh");
+  MeshConfig m;
+  const std::string file = r.string(s, "file");
+  const toml::node* file_node = r.node(s, "file");
+  m.where = r.ref(file_node ? file_node : s.anchor, s.child("file"));
+  m.file = std::filesystem::path(file);
+  if (m.file.is_relative()) m.file = (deck_dir / m.file).lexically_normal();
+  const std::string ext = m.file.extension().string();
+  if (ext != ".msh" && ext != ".geo")
+    r.fail(file_node, s.child("file"), fmt::format("expected a .msh or .geo file, got '{}'", file));
+  if (!std::filesystem::is_regular_file(m.file))
+    r.fail(file_node, s.child("file"), fmt::format("mesh file not found: {}", m.file.string()));
+  m.scale = r.real(s, "scale");
+  const Section p = r.section(s, "parameters");
+  if (p.table)
+    for (const auto& [k, n] : *p.table) m.parameters.emplace_back(std::string(k.str()), r.real(p, k.str()));
+  return m;
+}
+
+MaterialConfig read_material(const TomlReader& r, const Section& s, std::string name, PendingMaterial& pending) {
+  MaterialConfig m;
+  m.name = std::move(name);
+  m.where = r.ref(s.anchor, s.path);
+  m.model = r.choice(s, "model") == "steel" ? MaterialModel::steel : MaterialModel::elastic_plastic;
+  const bool steel = m.model == MaterialModel::steel;
+
+  // Which keys belong to which model, and which are alternatives to each other.
+  if (steel) {
+    r.refuse(s, "yield_stress", "applies to model = \"elastic_plastic\" only (steel has its own laws)");
+  } else {
+    for (const char* k : {"grade", "carbon", "liquid_yield_stress", "ferrite_switch", "ferrite_fraction"})
+      r.refuse(s, k, "applies to model = \"steel\" only");
+  }
+  if (r.has(s, "specific_heat"))
+    r.refuse(s, "enthalpy", "give either specific_heat (with latent_heat) or enthalpy, not both");
+  if (r.has(s, "expansion")) r.refuse(s, "thermal_strain", "give either expansion or thermal_strain, not both");
+  if (!steel) {
+    for (const char* k : {"density", "conductivity", "latent_heat", "solidus", "liquidus", "youngs_modulus",
+                          "poisson_ratio", "yield_stress"})
+      if (!r.has(s, k)) r.fail_missing(s, k, "model = elastic_plastic");
+    if (!r.has(s, "specific_heat") && !r.has(s, "enthalpy"))
+      r.fail_missing(s, "specific_heat", "or enthalpy, for model = elastic_plastic");
+    if (!r.has(s, "expansion") && !r.has(s, "thermal_strain"))
+      r.fail_missing(s, "expansion", "or thermal_strain, for model = elastic_plastic");
+  }
+
+  // A grade preset first, so that every explicit key below overrides it.
+  if (steel && r.has(s, "grade")) {
+    const std::string grade = r.string(s, "grade");
+    if (!apply_steel_grade(grade, m))
+      r.fail(r.node(s, "grade"), s.child("grade"), fmt::format("unknown steel grade '{}'", grade));
+  }
+  if (steel) {
+    if (r.has(s, "carbon")) m.steel.carbon = r.real(s, "carbon");
+    if (r.has(s, "liquid_yield_stress")) m.steel.liquid_yield_stress = r.real(s, "liquid_yield_stress");
+    if (r.has(s, "ferrite_switch")) m.steel.ferrite_switch = r.real(s, "ferrite_switch");
+    if (auto t = r.optional_table(s, "ferrite_fraction")) m.steel.ferrite_fraction = *t;
+    if (auto t = r.optional_real(s, "reference_temperature")) m.steel.reference_temperature = *t;
+  }
+
+  ThermalProperties& th = m.thermal;
+  if (auto v = r.optional_real(s, "density")) th.density = *v;
+  if (auto v = r.optional_real(s, "latent_heat")) th.latent_heat = *v;
+  if (auto v = r.optional_real(s, "solidus")) th.solidus = *v;
+  if (auto v = r.optional_real(s, "liquidus")) th.liquidus = *v;
+  if (r.has(s, "solidus") && r.has(s, "liquidus") && !(th.liquidus > th.solidus))
+    r.fail(r.node(s, "liquidus"), s.child("liquidus"),
+           fmt::format("must be greater than the solidus (got {} °C, solidus {} °C)", th.liquidus, th.solidus));
+  if (steel && !(th.liquidus > th.solidus)) {
+    if (!r.has(s, "grade"))
+      for (const char* k : {"solidus", "liquidus"})
+        if (!r.has(s, k)) r.fail_missing(s, k, "model = \"steel\" needs solidus and liquidus, or a grade");
+    const char* k = r.has(s, "liquidus") ? "liquidus" : "solidus";
+    r.fail(r.node(s, k), s.child(k),
+           fmt::format("the liquidus must be above the solidus (solidus {} °C, liquidus {} °C with the grade)",
+                       th.solidus, th.liquidus));
+  }
+  if (auto t = r.optional_table(s, "conductivity")) th.conductivity = *t;
+  if (auto t = r.optional_table(s, "enthalpy")) {
+    if (t->is_constant() || !t->is_increasing())
+      r.fail(r.node(s, "enthalpy"), s.child("enthalpy.value"),
+             "must be strictly increasing (a table of at least two points, latent heat included)");
+    th.enthalpy = *t;
+  }
+  if (auto t = r.optional_table(s, "liquid_fraction")) th.liquid_fraction = *t;
+  if (auto t = r.optional_table(s, "youngs_modulus")) m.elastic.youngs_modulus = *t;
+  if (auto t = r.optional_table(s, "poisson_ratio")) m.elastic.poisson_ratio = *t;
+  if (auto t = r.optional_table(s, "thermal_strain")) m.elastic.thermal_strain = *t;
+  if (auto t = r.optional_table(s, "yield_stress")) m.yield_stress = *t;
+
+  pending.specific_heat = r.optional_table(s, "specific_heat");
+  pending.expansion = r.optional_real(s, "expansion");
+  pending.reference_temperature = r.optional_real(s, "reference_temperature");
+  return m;
+}
+
+/// Every property table complete: steel tables generated, enthalpy and thermal strain built from scalars.
+void finish_material(MaterialConfig& m, const PendingMaterial& p, double t_lo, double t_hi) {
+  if (m.model == MaterialModel::steel) resolve_steel_tables(m);
+  ThermalProperties& th = m.thermal;
+  if (p.specific_heat)
+    th.enthalpy = enthalpy_from_specific_heat(*p.specific_heat, th.latent_heat, th.solidus, th.liquidus, t_lo, t_hi);
+  if (th.liquid_fraction.empty()) th.liquid_fraction = linear_liquid_fraction(th.solidus, th.liquidus);
+  if (p.expansion)
+    m.elastic.thermal_strain =
+        thermal_strain_from_expansion(*p.expansion, p.reference_temperature.value_or(th.solidus), th.solidus, t_lo);
+}
+
+BlockConfig read_block(const TomlReader& r, const Section& s, const Deck& deck) {
+  BlockConfig b;
+  b.group = r.string(s, "group");
+  b.where = r.ref(r.node(s, "group"), s.child("group"));
+  b.material = r.string(s, "material");
+  if (!deck.find_material(b.material)) {
+    std::string names;
+    for (const auto& m : deck.materials) names += (names.empty() ? "" : ", ") + m.name;
+    r.fail(r.node(s, "material"), s.child("material"),
+           fmt::format("no [material.{}] in the deck (materials: {})", b.material, names.empty() ? "none" : names));
+  }
+  b.integration = r.choice(s, "integration") == "full" ? Integration::full : Integration::reduced;
+  b.plane = r.choice(s, "plane") == "plane_strain" ? PlaneMode::plane_strain : PlaneMode::generalized_plane_strain;
+  b.plane_given = r.has(s, "plane");
+  b.hourglass_stiffness = r.real(s, "hourglass_stiffness");
+  b.skip_liquid = r.boolean(s, "skip_liquid");
+  return b;
+}
+
+ThermalBc read_thermal_bc(const TomlReader& r, const Section& s) {
+  ThermalBc bc;
+  bc.group = r.string(s, "group");
+  bc.where = r.ref(r.node(s, "group"), s.child("group"));
+  const std::string type = r.choice(s, "type");
+  if (type == "convection") {
+    bc.kind = ThermalBcKind::convection;
+    r.refuse(s, "value", "does not apply to type = \"convection\" (give h and ambient)");
+    for (const char* k : {"h", "ambient"})
+      if (!r.has(s, k)) r.fail_missing(s, k, "type = \"convection\"");
+    bc.h = r.table(s, "h");
+    bc.ambient = r.real(s, "ambient");
+  } else {
+    bc.kind = type == "flux" ? ThermalBcKind::flux : ThermalBcKind::temperature;
+    for (const char* k : {"h", "ambient"}) r.refuse(s, k, "only applies to type = \"convection\"");
+    if (!r.has(s, "value")) r.fail_missing(s, "value", fmt::format("type = \"{}\"", type));
+    bc.value = r.table(s, "value");
+  }
+  return bc;
+}
+
+MechanicalBc read_mechanical_bc(const TomlReader& r, const Section& s) {
+  MechanicalBc bc;
+  bc.group = r.string(s, "group");
+  bc.where = r.ref(r.node(s, "group"), s.child("group"));
+  const std::string type = r.choice(s, "type");
+  bc.kind = type == "fixed"          ? MechanicalBcKind::fixed
+            : type == "displacement" ? MechanicalBcKind::displacement
+            : type == "velocity"     ? MechanicalBcKind::velocity
+            : type == "tie"          ? MechanicalBcKind::tie
+                                     : MechanicalBcKind::pressure;
+  if (bc.kind == MechanicalBcKind::pressure) {
+    r.refuse(s, "components", "does not apply to type = \"pressure\" (it acts along the facet normal)");
+  } else {
+    if (!r.has(s, "components")) r.fail_missing(s, "components", fmt::format("type = \"{}\"", type));
+    const auto comps = r.choice_list(s, "components");
+    if (comps.empty()) r.fail(r.node(s, "components"), s.child("components"), "needs at least one of x, y, z");
+    for (const auto& c : comps) bc.components[static_cast<std::size_t>(c[0] - 'x')] = true;
+  }
+  if (bc.kind == MechanicalBcKind::fixed || bc.kind == MechanicalBcKind::tie)
+    r.refuse(s, "value", fmt::format("does not apply to type = \"{}\"", type));
+  else if (!r.has(s, "value"))
+    r.fail_missing(s, "value", fmt::format("type = \"{}\"", type));
+  else
+    bc.value = r.table(s, "value");
+  return bc;
+}
+
+TimeControl read_time(const TomlReader& r, const Section& root) {
+  const Section s = r.section(root, "time");
+  TimeControl t;
+  t.end_time = r.real(s, "end");
+  t.target_dt = r.real(s, "target_dt");
+  t.fixed_dt = r.real(s, "fixed_dt");
+  if (t.target_dt > 0.0 && t.fixed_dt > 0.0)
+    r.fail(r.node(s, "fixed_dt"), s.child("fixed_dt"),
+           "give either target_dt (mass scaling) or fixed_dt (no mass scaling), not both");
+  t.mass_scaling_interval = r.integer(s, "mass_scaling_interval");
+  t.safety_factor = r.real(s, "safety_factor");
+  t.thermal_subcycling = r.boolean(s, "thermal_subcycling");
+  t.bulk_viscosity = r.real(s, "bulk_viscosity");
+  t.energy_ratio_warning = r.real(s, "energy_ratio_warning");
+  t.checkpoint_every = r.real(s, "checkpoint_every");
+  t.progress_interval = r.real(s, "progress_interval");
+  return t;
+}
+
+OutputConfig read_output(const TomlReader& r, const Section& root, double end_time) {
+  const Section s = r.section(root, "output");
+  OutputConfig o;
+  o.interval = r.real(s, "interval");
+  o.times = r.real_list(s, "times");
+  for (std::size_t i = 0; i < o.times.size(); ++i)
+    if (o.times[i] > end_time)
+      r.fail(&(*r.node(s, "times")->as_array())[i], fmt::format("{}[{}]", s.child("times"), i),
+             fmt::format("is after time.end = {} s (got {} s)", end_time, o.times[i]));
+  o.fields = r.choice_list(s, "fields");
+  for (const Section& p : r.section_array(s, "probe")) {
+    ProbeConfig c;
+    c.name = r.string(p, "name");
+    c.where = r.ref(r.node(p, "name"), p.child("name"));
+    for (const auto& other : o.probes)
+      if (other.name == c.name)
+        r.fail(r.node(p, "name"), p.child("name"), fmt::format("probe '{}' is already defined", c.name));
+    c.start = r.point(p, "start");
+    c.end = r.point(p, "end");
+    if (c.start == c.end) r.fail(r.node(p, "end"), p.child("end"), "must differ from start");
+    c.points = r.integer(p, "points");
+    o.probes.push_back(std::move(c));
+  }
+  return o;
+}
+
+}  // namespace
+
+Deck parse_deck(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
+  const TomlReader r(file.string());
+  if (!std::filesystem::is_regular_file(file) || !std::ifstream(file))
+    throw InputError(fmt::format("{}: cannot read the deck file", file.string()));
+  toml::table root;
+  try {
+    root = toml::parse_file(file.string());
+  } catch (const toml::parse_error& e) {
+    throw InputError(fmt::format("{}:{}:{}: TOML syntax error: {}", file.string(), e.source().begin.line,
+                                 e.source().begin.column, e.description()));
+  }
+  input_detail::apply_overrides(root, overrides, r);
+  r.check_keys(root, "", "");
+  const Section top{&root, &root, "", ""};
+
+  Deck deck;
+  deck.file = file;
+  deck.mesh = read_mesh(r, top, file.parent_path());
+
+  // Materials, in the (sorted) order of the TOML table.
+  const Section mats = r.section(top, "material");
+  if (!mats.table || mats.table->empty()) r.fail_missing(top, "material", "at least one [material.NAME]");
+  std::vector<PendingMaterial> pending;
+  for (const auto& [k, n] : *mats.table) {
+    const Section s = r.section(mats, k.str());
+    pending.emplace_back();
+    deck.materials.push_back(read_material(r, s, std::string(k.str()), pending.back()));
+  }
+
+  const auto blocks = r.section_array(top, "block");
+  if (!r.has(top, "block")) r.fail_missing(top, "block", "at least one [[block]]");
+  if (blocks.empty()) r.fail(r.node(top, "block"), "block", "needs at least one [[block]]");
+  for (const Section& s : blocks) {
+    BlockConfig b = read_block(r, s, deck);
+    for (const auto& other : deck.blocks)
+      if (other.group == b.group)
+        r.fail(r.node(s, "group"), s.child("group"),
+               fmt::format("group '{}' already has a block ({})", b.group, other.where.str()));
+    deck.blocks.push_back(std::move(b));
+  }
+
+  deck.initial.temperature = r.real(r.section(top, "initial"), "temperature");
+  for (const Section& s : r.section_array(top, "thermal_bc")) deck.thermal_bcs.push_back(read_thermal_bc(r, s));
+  for (const Section& s : r.section_array(top, "mechanical_bc"))
+    deck.mechanical_bcs.push_back(read_mechanical_bc(r, s));
+  deck.time = read_time(r, top);
+  deck.output = read_output(r, top, deck.time.end_time);
+
+  // The temperature range every generated table must cover: 0 to 2000 °C widened to every temperature the deck
+  // names, with 100 °C to spare (tables are held constant outside their range).
+  double t_lo = std::min(0.0, deck.initial.temperature), t_hi = std::max(2000.0, deck.initial.temperature);
+  const auto widen = [&](double t) { t_lo = std::min(t_lo, t), t_hi = std::max(t_hi, t); };
+  for (const auto& bc : deck.thermal_bcs) {
+    if (bc.kind == ThermalBcKind::temperature) widen(bc.value.min_value()), widen(bc.value.max_value());
+    if (bc.kind == ThermalBcKind::convection) widen(bc.ambient);
+  }
+  for (std::size_t i = 0; i < deck.materials.size(); ++i) {
+    widen(deck.materials[i].thermal.solidus), widen(deck.materials[i].thermal.liquidus);
+    if (const auto& cp = pending[i].specific_heat) widen(cp->x().front()), widen(cp->x().back());
+  }
+  t_lo -= 100.0, t_hi += 100.0;
+  for (std::size_t i = 0; i < deck.materials.size(); ++i) finish_material(deck.materials[i], pending[i], t_lo, t_hi);
+  return deck;
+}
+
+}  // namespace meniscus
