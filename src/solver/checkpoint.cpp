@@ -69,7 +69,7 @@ void Simulation::write_checkpoint(const std::filesystem::path& file) const {
     Writer w{os};
     os.write(magic, sizeof magic);
     w.pod(time_), w.pod(dt_prev_), w.pod(dt_nominal_), w.pod(steps_), w.pod(steps_since_scaling_), w.pod(thermal_substeps_);
-    w.pod(enthalpy0_), w.pod(energy_), w.pod(sums_.gps_force), w.pod(sums_.gps_stiffness);
+    w.pod(enthalpy0_), w.pod(ke_checkpoint_), w.pod(energy_), w.pod(sums_.gps_force), w.pod(sums_.gps_stiffness);
     w.pod(mech_limit_), w.pod(thermal_limit_);
     transfer_model(w, model_);
     if (!os) throw InputError("cannot write checkpoint " + tmp.string());
@@ -85,7 +85,7 @@ void Simulation::read_checkpoint(const std::filesystem::path& file) {
   if (!is || std::memcmp(head, magic, sizeof magic) != 0) throw InputError(file.string() + ": not a Meniscus checkpoint");
   Reader r{is, file};
   r.pod(time_), r.pod(dt_prev_), r.pod(dt_nominal_), r.pod(steps_), r.pod(steps_since_scaling_), r.pod(thermal_substeps_);
-  r.pod(enthalpy0_), r.pod(energy_), r.pod(sums_.gps_force), r.pod(sums_.gps_stiffness);
+  r.pod(enthalpy0_), r.pod(ke_checkpoint_), r.pod(energy_), r.pod(sums_.gps_force), r.pod(sums_.gps_stiffness);
   r.pod(mech_limit_), r.pod(thermal_limit_);
   transfer_model(r, model_);
 }

@@ -149,6 +149,20 @@ RunSummary Simulation::run(const RunOptions& opt) {
   const double t0 = time_;
   double next_checkpoint = tc.checkpoint_every > 0.0 ? (std::floor(time_ / tc.checkpoint_every) + 1.0) * tc.checkpoint_every : 1e300;
   bool warned_ratio = false;
+  auto fill = [&](double wall) {
+    sum.steps = steps_;
+    sum.thermal_substeps = thermal_substeps_;
+    sum.end_time = time_;
+    sum.wall_s = wall;
+    sum.elements = model_.num_cells;
+    sum.nodes = model_.num_nodes;
+    sum.dofs = model_.num_nodes * (model_.dim + 1) + (model_.out_of_plane.active ? 1 : 0);
+    sum.ranks = comm_.size();
+    const long run_steps = steps_ - steps0;
+    sum.ns_per_element_step = run_steps > 0 ? wall * 1e9 / (static_cast<double>(run_steps) * model_.num_cells) : 0.0;
+    sum.peak_rss_mb = peak_rss_mb();
+    sum.energy = energy_;
+  };
   try {
     while (next_out < outs.size() && (stopping_early ? time_ < end : time_ < end * (1.0 - 1e-14))) {
       if (interrupt_requested) {
@@ -197,6 +211,7 @@ RunSummary Simulation::run(const RunOptions& opt) {
     }
   } catch (const NumericalError& e) {
     std::signal(SIGINT, previous_handler);
+    fill(std::chrono::duration<double>(clock::now() - wall0).count());
     if (writer && have_snapshot) {
       std::swap(model_, snapshot_model);
       const double t_fail = time_;
@@ -215,24 +230,12 @@ RunSummary Simulation::run(const RunOptions& opt) {
     throw;
   }
   std::signal(SIGINT, previous_handler);
-  const double wall = std::chrono::duration<double>(clock::now() - wall0).count();
+  fill(std::chrono::duration<double>(clock::now() - wall0).count());
   if (sum.interrupted) write_output();
   if (!opt.output_dir.empty() && (sum.interrupted || opt.stop_time > 0.0 || tc.checkpoint_every > 0.0))
     write_checkpoint(opt.output_dir / "checkpoint.bin");
   if (writer) writer->close();
 
-  sum.steps = steps_;
-  sum.thermal_substeps = thermal_substeps_;
-  sum.end_time = time_;
-  sum.wall_s = wall;
-  sum.elements = model_.num_cells;
-  sum.nodes = model_.num_nodes;
-  sum.dofs = model_.num_nodes * (model_.dim + 1) + (model_.out_of_plane.active ? 1 : 0);
-  sum.ranks = comm_.size();
-  const long run_steps = steps_ - steps0;
-  sum.ns_per_element_step = run_steps > 0 ? wall * 1e9 / (static_cast<double>(run_steps) * model_.num_cells) : 0.0;
-  sum.peak_rss_mb = peak_rss_mb();
-  sum.energy = energy_;
   if (root && !opt.output_dir.empty()) std::ofstream(opt.output_dir / "summary.json") << sum.to_json();
   return sum;
 }

@@ -216,8 +216,22 @@ void Simulation::audit_energy() {
   if (!std::isfinite(ke) || !std::isfinite(sums_.strain_energy)) {
     std::ostringstream s;
     s << "non-finite energy at step " << steps_ << ", t = " << time_ << " s (kinetic " << ke << " J, strain "
-      << sums_.strain_energy << " J): the step " << dt_prev_ << " s is unstable";
+      << sums_.strain_energy << " J) first seen at " << locate_non_finite() << "; the step " << dt_prev_
+      << " s is unstable";
     throw NumericalError(s.str());
+  }
+  // Runaway: an unstable mode grows by orders of magnitude within a few hundred steps, long before it
+  // overflows. Compare with the kinetic energy 256 steps ago.
+  if ((steps_ & 255) == 0) {
+    const double bound = energy_.strain + energy_.plastic_work + energy_.hourglass;
+    if (ke > 1e6 * ke_checkpoint_ && ke > bound && ke_checkpoint_ > 0.0) {
+      std::ostringstream s;
+      s << "kinetic energy runaway at step " << steps_ << ", t = " << time_ << " s: " << ke << " J, "
+        << ke / ke_checkpoint_ << " times its value 256 steps earlier and above the strain energy " << bound
+        << " J; fastest-moving " << locate_fastest_node() << "; the step " << dt_prev_ << " s is unstable";
+      throw NumericalError(s.str());
+    }
+    ke_checkpoint_ = ke;
   }
   const double denom = energy_.strain + energy_.plastic_work;
   if (time_ >= 0.01 * deck_.time.end_time && denom > 0.0)
@@ -265,6 +279,44 @@ void Simulation::step(double t_land) {
     // Nodal masses changed: accelerations follow from the same forces.
     compute_accelerations(dt_nominal_);
   }
+}
+
+std::string Simulation::describe_node(int node) const {
+  std::ostringstream s;
+  s << "node " << node << " at (" << model_.x[node * 3] << ", " << model_.x[node * 3 + 1] << ", "
+    << model_.x[node * 3 + 2] << ") m";
+  for (std::size_t b = 0; b < model_.blocks.size(); ++b) {
+    const Block& blk = model_.blocks[b];
+    const int n = blk.geometry.nodes;
+    for (int c = 0; c < blk.num_cells(); ++c)
+      for (int a = 0; a < n; ++a)
+        if (blk.cells_to_nodes[static_cast<std::size_t>(c) * n + a] == node)
+          return s.str() + ", in " + describe_cell(static_cast<int>(b), c);
+  }
+  return s.str();
+}
+
+std::string Simulation::locate_non_finite() const {
+  const Model& m = model_;
+  for (int i = 0; i < m.num_nodes; ++i) {
+    const bool bad = !std::isfinite(m.T[i]) || !std::isfinite(m.u[i * 3]) || !std::isfinite(m.u[i * 3 + 1]) ||
+                     !std::isfinite(m.u[i * 3 + 2]) || !std::isfinite(m.v[i * 3]) || !std::isfinite(m.v[i * 3 + 1]) ||
+                     !std::isfinite(m.v[i * 3 + 2]);
+    if (bad) return describe_node(i);
+  }
+  return "no node (the out-of-plane strain DOF)";
+}
+
+std::string Simulation::locate_fastest_node() const {
+  const Model& m = model_;
+  int best = 0;
+  double vmax = -1.0;
+  for (int i = 0; i < m.num_nodes; ++i) {
+    const double* v = &m.v[static_cast<std::size_t>(i) * 3];
+    const double s = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+    if (s > vmax) vmax = s, best = i;
+  }
+  return describe_node(best);
 }
 
 std::vector<double> Simulation::cell_stress() const {

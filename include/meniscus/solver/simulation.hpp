@@ -91,6 +91,9 @@ class Simulation {
   void compute_accelerations(double dt);
   void audit_energy();
   std::string describe_cell(int block, int cell) const;
+  std::string describe_node(int node) const;
+  std::string locate_non_finite() const;
+  std::string locate_fastest_node() const;
 
   Deck deck_;
   const Mesh& mesh_;
@@ -99,6 +102,7 @@ class Simulation {
   double time_ = 0.0, dt_prev_ = 0.0, dt_nominal_ = 0.0;  ///< dt_nominal_: the step before landing cuts
   long steps_ = 0, steps_since_scaling_ = 0, thermal_substeps_ = 0;
   double enthalpy0_ = 0.0;
+  double ke_checkpoint_ = 0.0;  ///< kinetic energy at the last multiple of 256 steps (runaway check)
   EnergyAudit energy_;
   MechanicsSums sums_;
   StableStep mech_limit_, thermal_limit_;
