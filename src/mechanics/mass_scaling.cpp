@@ -6,10 +6,10 @@
 
 namespace meniscus {
 
-MassScalingReport scale_masses(Model& m, double target_dt, double f, double b1) {
+void compute_scaled_masses(Model& m, double target_dt, double f, double b1) {
   const double damping = std::sqrt(1.0 + b1 * b1) - b1;
   const double factor = target_dt / (2.0 * f * damping);
-  m.mass_previous.swap(m.mass);  // kept to conserve each node's momentum below
+  m.mass_previous.swap(m.mass);
   std::fill(m.mass.begin(), m.mass.end(), 0.0);
   for (Block& b : m.blocks) {
     const ElementGeometry& g = b.geometry;
@@ -21,30 +21,17 @@ MassScalingReport scale_masses(Model& m, double target_dt, double f, double b1) 
       const double rho = target_dt > 0.0 ? std::max(b.density, omega2_rho * factor * factor) : b.density;
       b.scaled_density[c] = rho;
       for (int a = 0; a < n; ++a)
-        m.mass[b.cells_to_nodes[static_cast<std::size_t>(c) * n + a]] += rho * g.lumped_weight[static_cast<std::size_t>(c) * n + a];
+        m.mass[b.cells_to_nodes[static_cast<std::size_t>(c) * n + a]] +=
+            rho * g.lumped_weight[static_cast<std::size_t>(c) * n + a];
     }
   }
-  // Added mass arrives at rest: m v is conserved node by node. Keeping v instead would create momentum
-  // wherever a moving node gains mass (a cell that has just solidified next to a drifting shell).
+}
+
+void conserve_momentum(Model& m) {
   for (int i = 0; i < m.num_nodes; ++i) {
     const double ratio = m.mass_previous[i] / m.mass[i];
     for (int d = 0; d < 3; ++d) m.v[static_cast<std::size_t>(i) * 3 + d] *= ratio;
   }
-  // Tied nodes share one velocity: conserve the momentum of each tie as a whole.
-  for (const Tie& t : m.ties) {
-    double p = 0.0, M = 0.0;
-    for (int node : t.nodes) {
-      p += m.mass[node] * m.v[static_cast<std::size_t>(node) * 3 + t.component];
-      M += m.mass[node];
-    }
-    for (int node : t.nodes) m.v[static_cast<std::size_t>(node) * 3 + t.component] = p / M;
-  }
-  MassScalingReport r;
-  for (int i = 0; i < m.num_nodes; ++i) {
-    r.physical_mass += m.mass_physical[i];
-    r.scaled_mass += m.mass[i];
-  }
-  return r;
 }
 
 }  // namespace meniscus

@@ -47,6 +47,25 @@ double Communicator::sum(double local) const {
   return g;
 }
 
+void Communicator::sum(std::span<double> v) const {
+  if (!v.empty()) MPI_Allreduce(MPI_IN_PLACE, v.data(), static_cast<int>(v.size()), MPI_DOUBLE, MPI_SUM, comm_);
+}
+
+void Communicator::min(std::span<double> v) const {
+  if (!v.empty()) MPI_Allreduce(MPI_IN_PLACE, v.data(), static_cast<int>(v.size()), MPI_DOUBLE, MPI_MIN, comm_);
+}
+
+std::string Communicator::broadcast_from_lowest(bool has_it, const std::string& text) const {
+  int mine = has_it ? rank() : size(), owner = 0;
+  MPI_Allreduce(&mine, &owner, 1, MPI_INT, MPI_MIN, comm_);
+  if (owner >= size()) return text;
+  int n = static_cast<int>(text.size());
+  MPI_Bcast(&n, 1, MPI_INT, owner, comm_);
+  std::string out = rank() == owner ? text : std::string(static_cast<std::size_t>(n), ' ');
+  MPI_Bcast(out.data(), n, MPI_CHAR, owner, comm_);
+  return out;
+}
+
 void Communicator::barrier() const { MPI_Barrier(comm_); }
 
 }  // namespace meniscus

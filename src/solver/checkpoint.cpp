@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
-// Checkpoint/restart: every array and counter that the next step reads, written raw (native endianness), so a
-// restarted run continues bit for bit. The mesh and deck are re-read from the deck, and their sizes checked.
+// Checkpoint/restart in global numbering: rank 0 gathers every array the next step reads and writes one file;
+// on restart every rank reads it and takes its own rows, so a checkpoint written by N ranks restarts on M.
+// Values are raw doubles (native endianness): a restart continues bit for bit.
 #include <cstring>
 #include <fstream>
 #include <type_traits>
@@ -11,83 +12,160 @@
 namespace meniscus {
 namespace {
 
-constexpr char magic[8] = {'M', 'N', 'S', 'C', 'K', 'P', 'T', '1'};
+constexpr char magic[8] = {'M', 'N', 'S', 'C', 'K', 'P', 'T', '2'};
+constexpr int node_row = 15;  // u v a f (3 each), mass, T, H
+constexpr int cell_row = 10;  // stress (6), λ, μ, scaled density, liquid
 
-struct Writer {
-  std::ofstream& os;
-  template <class T>
-  void pod(const T& v) {
-    static_assert(std::is_trivially_copyable_v<T>);
-    os.write(reinterpret_cast<const char*>(&v), sizeof(T));
-  }
-  template <class T>
-  void vec(const std::vector<T>& v) {
-    static_assert(std::is_trivially_copyable_v<T>);
-    const std::uint64_t n = v.size();
-    pod(n);
-    os.write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T)));
-  }
+struct Scalars {
+  double time, dt_prev, dt_nominal;
+  long steps, steps_since_scaling, thermal_substeps;
+  double enthalpy0, ke_checkpoint, added_mass_ratio, mech_dt, thermal_dt, gps_force, gps_stiffness;
+  EnergyAudit energy;
+  OutOfPlane out_of_plane;
 };
+static_assert(std::is_trivially_copyable_v<Scalars>);
 
-struct Reader {
-  std::ifstream& is;
-  const std::filesystem::path& file;
+template <class T>
+void put(std::ofstream& os, const T& v) {
+  os.write(reinterpret_cast<const char*>(&v), sizeof(T));
+}
+void put_bytes(std::ofstream& os, const std::vector<char>& b) {
+  const std::uint64_t n = b.size();
+  put(os, n);
+  os.write(b.data(), static_cast<std::streamsize>(n));
+}
+
+struct In {
+  std::ifstream is;
+  std::filesystem::path file;
   template <class T>
-  void pod(T& v) {
+  void get(T& v) {
     is.read(reinterpret_cast<char*>(&v), sizeof(T));
     if (!is) throw InputError(file.string() + ": truncated checkpoint");
   }
-  template <class T>
-  void vec(std::vector<T>& v) {
+  std::vector<char> bytes(std::uint64_t expected) {
     std::uint64_t n = 0;
-    pod(n);
-    if (n != v.size())
-      throw InputError(file.string() + ": checkpoint does not match this deck and mesh (array of " +
-                       std::to_string(n) + " entries where " + std::to_string(v.size()) + " are expected)");
-    is.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T)));
+    get(n);
+    if (n != expected)
+      throw InputError(file.string() + ": checkpoint does not match this deck and mesh (" + std::to_string(n) +
+                       " bytes where " + std::to_string(expected) + " are expected)");
+    std::vector<char> b(n);
+    is.read(b.data(), static_cast<std::streamsize>(n));
     if (!is) throw InputError(file.string() + ": truncated checkpoint");
+    return b;
   }
 };
-
-template <class IO>
-void transfer_model(IO& io, auto& m) {
-  io.vec(m.u), io.vec(m.v), io.vec(m.a), io.vec(m.f), io.vec(m.mass), io.vec(m.T), io.vec(m.H), io.vec(m.heat);
-  io.pod(m.out_of_plane);
-  for (auto& b : m.blocks) {
-    io.vec(b.stress), io.vec(b.lame_lambda), io.vec(b.lame_mu), io.vec(b.scaled_density), io.vec(b.liquid);
-    std::visit([&](auto& mp) { io.vec(mp.old_state), io.vec(mp.new_state); }, b.material);
-  }
-}
 
 }  // namespace
 
 void Simulation::write_checkpoint(const std::filesystem::path& file) const {
+  const Model& m = model_;
+  // Nodes (owned rows, global ids).
+  std::vector<double> rows;
+  std::vector<std::int64_t> ids;
+  for (int i : dist_.owned_nodes) {
+    for (const auto* a : {&m.u, &m.v, &m.a, &m.f})
+      for (int d = 0; d < 3; ++d) rows.push_back((*a)[static_cast<std::size_t>(i) * 3 + d]);
+    rows.insert(rows.end(), {m.mass[i], m.T[i], m.H[i]});
+    ids.push_back(dist_.node_global[i]);
+  }
+  const std::vector<char> nodes = gather_rows(comm_, {reinterpret_cast<const char*>(rows.data()), rows.size() * 8},
+                                              node_row * 8, ids, mesh_.num_nodes());
+  std::vector<std::vector<char>> cells, states;
+  for (const Block& b : m.blocks) {
+    const CellBlock* gb = mesh_.find_block(b.name);
+    const int gcells = gb->num_cells(mesh_.kind);
+    std::vector<double> cr;
+    std::vector<std::int64_t> cid;
+    for (int c = 0; c < b.num_cells(); ++c) {
+      cr.insert(cr.end(), b.stress.begin() + c * 6, b.stress.begin() + c * 6 + 6);
+      cr.insert(cr.end(), {b.lame_lambda[c], b.lame_mu[c], b.scaled_density[c], static_cast<double>(b.liquid[c])});
+      cid.push_back(dist_.cell_global[b.first_cell + c] - gb->first_cell);
+    }
+    cells.push_back(gather_rows(comm_, {reinterpret_cast<const char*>(cr.data()), cr.size() * 8}, cell_row * 8, cid, gcells));
+    std::visit(
+        [&](const auto& mp) {
+          const std::size_t row = sizeof(mp.old_state[0]) * b.geometry.points;
+          states.push_back(gather_rows(comm_, {reinterpret_cast<const char*>(mp.old_state.data()), mp.old_state.size() * sizeof(mp.old_state[0])},
+                                       row, cid, gcells));
+        },
+        b.material);
+  }
+  if (!comm_.is_root()) return;
+  const Scalars sc{time_, dt_prev_, dt_nominal_, steps_, steps_since_scaling_, thermal_substeps_, enthalpy0_,
+                   ke_checkpoint_, added_mass_ratio_, mech_limit_.dt, thermal_limit_.dt, sums_.gps_force,
+                   sums_.gps_stiffness, energy_, m.out_of_plane};
   const std::filesystem::path tmp = file.string() + ".tmp";
   {
     std::ofstream os(tmp, std::ios::binary);
     if (!os) throw InputError("cannot write checkpoint " + tmp.string());
-    Writer w{os};
     os.write(magic, sizeof magic);
-    w.pod(time_), w.pod(dt_prev_), w.pod(dt_nominal_), w.pod(steps_), w.pod(steps_since_scaling_), w.pod(thermal_substeps_);
-    w.pod(enthalpy0_), w.pod(ke_checkpoint_), w.pod(energy_), w.pod(sums_.gps_force), w.pod(sums_.gps_stiffness);
-    w.pod(mech_limit_), w.pod(thermal_limit_);
-    transfer_model(w, model_);
+    put(os, sc);
+    const std::uint64_t nt = tie_force_.size();
+    put(os, nt);
+    for (std::size_t k = 0; k < nt; ++k) put(os, tie_force_[k]), put(os, tie_mass_[k]);
+    put_bytes(os, nodes);
+    for (std::size_t b = 0; b < cells.size(); ++b) put_bytes(os, cells[b]), put_bytes(os, states[b]);
     if (!os) throw InputError("cannot write checkpoint " + tmp.string());
   }
   std::filesystem::rename(tmp, file);
 }
 
 void Simulation::read_checkpoint(const std::filesystem::path& file) {
-  std::ifstream is(file, std::ios::binary);
-  if (!is) throw InputError(file.string() + ": cannot open checkpoint");
+  In in{std::ifstream(file, std::ios::binary), file};
+  if (!in.is) throw InputError(file.string() + ": cannot open checkpoint");
   char head[8];
-  is.read(head, sizeof head);
-  if (!is || std::memcmp(head, magic, sizeof magic) != 0) throw InputError(file.string() + ": not a Meniscus checkpoint");
-  Reader r{is, file};
-  r.pod(time_), r.pod(dt_prev_), r.pod(dt_nominal_), r.pod(steps_), r.pod(steps_since_scaling_), r.pod(thermal_substeps_);
-  r.pod(enthalpy0_), r.pod(ke_checkpoint_), r.pod(energy_), r.pod(sums_.gps_force), r.pod(sums_.gps_stiffness);
-  r.pod(mech_limit_), r.pod(thermal_limit_);
-  transfer_model(r, model_);
+  in.is.read(head, sizeof head);
+  if (!in.is || std::memcmp(head, magic, sizeof magic) != 0) throw InputError(file.string() + ": not a Meniscus checkpoint");
+  Model& m = model_;
+  Scalars sc;
+  in.get(sc);
+  time_ = sc.time, dt_prev_ = sc.dt_prev, dt_nominal_ = sc.dt_nominal, steps_ = sc.steps;
+  steps_since_scaling_ = sc.steps_since_scaling, thermal_substeps_ = sc.thermal_substeps;
+  enthalpy0_ = sc.enthalpy0, ke_checkpoint_ = sc.ke_checkpoint, added_mass_ratio_ = sc.added_mass_ratio;
+  mech_limit_.dt = sc.mech_dt, thermal_limit_.dt = sc.thermal_dt;
+  sums_.gps_force = sc.gps_force, sums_.gps_stiffness = sc.gps_stiffness;
+  energy_ = sc.energy;
+  m.out_of_plane = sc.out_of_plane;
+  std::uint64_t nt = 0;
+  in.get(nt);
+  if (nt != m.ties.size()) throw InputError(file.string() + ": checkpoint does not match this deck (ties)");
+  tie_force_.resize(nt);
+  tie_mass_.resize(nt);
+  for (std::size_t k = 0; k < nt; ++k) in.get(tie_force_[k]), in.get(tie_mass_[k]);
+  const std::vector<char> nodes = in.bytes(static_cast<std::uint64_t>(mesh_.num_nodes()) * node_row * 8);
+  for (int i = 0; i < m.num_nodes; ++i) {
+    double r[node_row];
+    std::memcpy(r, &nodes[static_cast<std::size_t>(dist_.node_global[i]) * node_row * 8], sizeof r);
+    int k = 0;
+    for (auto* a : {&m.u, &m.v, &m.a, &m.f})
+      for (int d = 0; d < 3; ++d) (*a)[static_cast<std::size_t>(i) * 3 + d] = r[k++];
+    m.mass[i] = r[12], m.T[i] = r[13], m.H[i] = r[14];
+  }
+  for (Block& b : m.blocks) {
+    const CellBlock* gb = mesh_.find_block(b.name);
+    const std::uint64_t gcells = gb->num_cells(mesh_.kind);
+    const std::vector<char> cells = in.bytes(gcells * cell_row * 8);
+    for (int c = 0; c < b.num_cells(); ++c) {
+      const std::int64_t g = dist_.cell_global[b.first_cell + c] - gb->first_cell;
+      double r[cell_row];
+      std::memcpy(r, &cells[static_cast<std::size_t>(g) * cell_row * 8], sizeof r);
+      for (int k = 0; k < 6; ++k) b.stress[c * 6 + k] = r[k];
+      b.lame_lambda[c] = r[6], b.lame_mu[c] = r[7], b.scaled_density[c] = r[8];
+      b.liquid[c] = static_cast<std::uint8_t>(r[9]);
+    }
+    std::visit(
+        [&](auto& mp) {
+          const std::size_t row = sizeof(mp.old_state[0]) * b.geometry.points;
+          const std::vector<char> st = in.bytes(gcells * row);
+          for (int c = 0; c < b.num_cells(); ++c) {
+            const std::int64_t g = dist_.cell_global[b.first_cell + c] - gb->first_cell;
+            std::memcpy(reinterpret_cast<char*>(mp.old_state.data()) + static_cast<std::size_t>(c) * row,
+                        &st[static_cast<std::size_t>(g) * row], row);
+          }
+        },
+        b.material);
+  }
 }
 
 }  // namespace meniscus

@@ -52,37 +52,46 @@ struct OutputFields {
   std::vector<double> temperature, displacement, stress, eqps, liquid_fraction, active_law, velocity, mass_scaling;
   std::vector<FieldView> nodes, cells;
 
+  /// Gathers every field to rank 0 in global numbering (other ranks keep empty fields: rank 0 writes).
   void collect(const Simulation& sim, const OutputConfig& out) {
     const Model& m = sim.model();
     nodes.clear();
     cells.clear();
     if (wants(out, "temperature")) {
-      temperature = m.T;
+      temperature = sim.gather_node_field(m.T, 1);
       nodes.push_back({"temperature", 1, temperature});
     }
     if (wants(out, "displacement")) {
-      displacement = m.u;
+      displacement = sim.gather_node_field(m.u, 3);
       nodes.push_back({"displacement", 3, displacement});
     }
     if (wants(out, "velocity")) {
-      velocity = m.v;
+      velocity = sim.gather_node_field(m.v, 3);
       nodes.push_back({"velocity", 3, velocity});
     }
     if (wants(out, "stress")) {
-      stress = sim.cell_stress();
+      stress = sim.gather_cell_field(sim.cell_stress(), 6);
       cells.push_back({"stress", 6, stress});
     }
-    gather_point_outputs(m, eqps, active_law);
-    if (wants(out, "equivalent_plastic_strain")) cells.push_back({"equivalent_plastic_strain", 1, eqps});
-    if (wants(out, "active_law")) cells.push_back({"active_law", 1, active_law});
+    std::vector<double> e, l;
+    gather_point_outputs(m, e, l);
+    if (wants(out, "equivalent_plastic_strain")) {
+      eqps = sim.gather_cell_field(e, 1);
+      cells.push_back({"equivalent_plastic_strain", 1, eqps});
+    }
+    if (wants(out, "active_law")) {
+      active_law = sim.gather_cell_field(l, 1);
+      cells.push_back({"active_law", 1, active_law});
+    }
     if (wants(out, "liquid_fraction")) {
-      liquid_fraction = sim.cell_liquid_fraction();
+      liquid_fraction = sim.gather_cell_field(sim.cell_liquid_fraction(), 1);
       cells.push_back({"liquid_fraction", 1, liquid_fraction});
     }
     if (wants(out, "mass_scaling")) {
-      mass_scaling.assign(m.num_cells, 1.0);
+      std::vector<double> ms(m.num_cells, 1.0);
       for (const Block& b : m.blocks)
-        for (int c = 0; c < b.num_cells(); ++c) mass_scaling[b.first_cell + c] = b.scaled_density[c] / b.density;
+        for (int c = 0; c < b.num_cells(); ++c) ms[b.first_cell + c] = b.scaled_density[c] / b.density;
+      mass_scaling = sim.gather_cell_field(ms, 1);
       cells.push_back({"mass_scaling", 1, mass_scaling});
     }
   }
@@ -154,13 +163,13 @@ RunSummary Simulation::run(const RunOptions& opt) {
     sum.thermal_substeps = thermal_substeps_;
     sum.end_time = time_;
     sum.wall_s = wall;
-    sum.elements = model_.num_cells;
-    sum.nodes = model_.num_nodes;
-    sum.dofs = model_.num_nodes * (model_.dim + 1) + (model_.out_of_plane.active ? 1 : 0);
+    sum.elements = mesh_.num_cells();
+    sum.nodes = mesh_.num_nodes();
+    sum.dofs = sum.nodes * (model_.dim + 1) + (model_.out_of_plane.active ? 1 : 0);
     sum.ranks = comm_.size();
     const long run_steps = steps_ - steps0;
-    sum.ns_per_element_step = run_steps > 0 ? wall * 1e9 / (static_cast<double>(run_steps) * model_.num_cells) : 0.0;
-    sum.peak_rss_mb = peak_rss_mb();
+    sum.ns_per_element_step = run_steps > 0 ? wall * 1e9 / (static_cast<double>(run_steps) * sum.elements) : 0.0;
+    sum.peak_rss_mb = comm_.max(peak_rss_mb());  // per rank: the largest
     sum.energy = energy_;
   };
   try {

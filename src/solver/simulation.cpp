@@ -3,16 +3,58 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <sstream>
 
 #include "meniscus/core/error.hpp"
 #include "meniscus/mechanics/mass_scaling.hpp"
+#include "meniscus/parallel/distribution.hpp"
 #include "meniscus/thermal/heat_conduction.hpp"
 
 namespace meniscus {
 
 Simulation::Simulation(const Deck& deck, const Mesh& mesh, const Communicator& comm)
-    : deck_(deck), mesh_(mesh), comm_(comm), model_(build_model(deck, mesh)) {}
+    : deck_(deck),
+      mesh_(mesh),
+      comm_(comm),
+      local_mesh_(distribute_mesh(mesh, comm, dist_)),
+      model_(build_model(deck, local_mesh_)) {
+  Model& m = model_;
+  m.node_owned = dist_.node_owned;
+  // Lumped capacity and mass at shared nodes are sums over every rank's cells.
+  dist_.halo.sum(m.capacity, 1);
+  dist_.halo.sum(m.mass_physical, 1);
+  m.mass = m.mass_physical;
+  m.mass_previous = m.mass_physical;
+  resolve_tie_constraints();
+}
+
+void Simulation::resolve_tie_constraints() {
+  // Whether a tie contains a kinematically constrained node is decided on the global mesh, so that every rank
+  // agrees even when the constrained node lives elsewhere. The tie then follows that boundary condition.
+  tie_constraints_.clear();
+  for (const MechanicalBc& tie : deck_.mechanical_bcs) {
+    if (tie.kind != MechanicalBcKind::tie) continue;
+    const NodeSet* tn = mesh_.find_node_set(tie.group);
+    for (int d = 0; d < 3; ++d) {
+      if (!tie.components[d]) continue;
+      TieConstraint tc;
+      for (const MechanicalBc& bc : deck_.mechanical_bcs) {
+        if (bc.kind == MechanicalBcKind::tie || bc.kind == MechanicalBcKind::pressure || !bc.components[d]) continue;
+        const NodeSet* bn = mesh_.find_node_set(bc.group);
+        bool overlap = false;
+        for (int node : tn->nodes) overlap = overlap || std::binary_search(bn->nodes.begin(), bn->nodes.end(), node);
+        if (overlap) {
+          tc.constrained = true;
+          tc.kind = bc.kind;
+          tc.value = bc.value;
+          break;
+        }
+      }
+      tie_constraints_.push_back(tc);
+    }
+  }
+}
 
 std::string Simulation::describe_cell(int block, int cell) const {
   if (block < 0) return "no cell";
@@ -32,19 +74,21 @@ void Simulation::initialize() {
   commit_material_states(m);
   const TimeControl& tc = deck_.time;
   if (tc.target_dt > 0.0) {
-    const MassScalingReport r = scale_masses(m, tc.target_dt, tc.safety_factor, tc.bulk_viscosity);
-    energy_.added_mass_ratio = r.added_mass_ratio();
+    rescale_masses();
     // Recompute the limit with the scaled densities.
     std::fill(m.f.begin(), m.f.end(), 0.0);
     sums_ = MechanicsSums{};
     compute_internal_forces(m, 0.0, tc.bulk_viscosity, sums_);
     commit_material_states(m);
   }
-  mech_limit_ = sums_.stable;
-  thermal_limit_ = thermal_stable_step(m);
   add_external_loads(0.0);
+  dist_.halo.sum(m.f, 3);
+  reduce_step_sums(0.0, owned_enthalpy(), 0.0);
+  reduce_limits();
   compute_accelerations(tc.target_dt > 0 ? tc.target_dt : std::max(tc.fixed_dt, 0.0));
-  enthalpy0_ = stored_enthalpy(m);
+  enthalpy0_ = stored_enthalpy_total_;
+  energy_ = EnergyAudit{};
+  energy_.added_mass_ratio = added_mass_ratio_;
   time_ = 0.0;
   dt_prev_ = 0.0;
   steps_ = 0;
@@ -60,7 +104,7 @@ double Simulation::choose_step(double dt_max) {
       std::ostringstream s;
       s << "fixed_dt = " << tc.fixed_dt << " s exceeds the mechanical stability limit (eqs. 23-24) "
         << f * mech_limit_.dt << " s (= " << f << " x " << mech_limit_.dt << " s) set by "
-        << describe_cell(mech_limit_.block, mech_limit_.cell) << " at t = " << time_
+        << describe_limit(mech_local_, mech_limit_.dt) << " at t = " << time_
         << " s; lower time.fixed_dt or use time.target_dt with mass scaling";
       throw NumericalError(s.str());
     }
@@ -69,9 +113,7 @@ double Simulation::choose_step(double dt_max) {
   } else if (tc.target_dt > 0.0) {
     if (tc.target_dt > dt_mech) {
       // Stiffness rose since the last scaling (cooling): rescale now rather than let the step shrink.
-      const MassScalingReport r = scale_masses(model_, tc.target_dt, f, tc.bulk_viscosity);
-      energy_.added_mass_ratio = r.added_mass_ratio();
-      steps_since_scaling_ = 0;
+      rescale_masses();
       // The limit scales with √ρ, which the new densities just restored for every cell; a^n must use the
       // new masses too, or a newly stiff cell (a freshly solidified one) kicks its light nodes apart.
       dt_mech = tc.target_dt;
@@ -90,7 +132,7 @@ double Simulation::choose_step(double dt_max) {
       std::ostringstream s;
       s << "fixed_dt = " << tc.fixed_dt << " s exceeds the thermal stability limit (eq. 18) " << dt_th
         << " s (= " << f << " x " << thermal_limit_.dt << " s) set by "
-        << describe_cell(thermal_limit_.block, thermal_limit_.cell) << " at t = " << time_
+        << describe_limit(thermal_local_, thermal_limit_.dt) << " at t = " << time_
         << " s; lower time.fixed_dt or set time.thermal_subcycling = true";
       throw NumericalError(s.str());
     }
@@ -134,14 +176,21 @@ void Simulation::apply_kinematic_bcs(double dt) {
         break;
     }
   }
-  // A tie that contains a constrained node follows it: the whole set takes that node's velocity.
-  for (const Tie& t : m.ties) {
-    for (int node : t.nodes)
-      if (m.dof_constrained[static_cast<std::size_t>(node) * 3 + t.component]) {
-        const double vv = m.v[static_cast<std::size_t>(node) * 3 + t.component];
-        for (int other : t.nodes) m.v[static_cast<std::size_t>(other) * 3 + t.component] = vv;
-        break;
+  // A tie that contains a constrained node follows that node's boundary condition.
+  for (std::size_t k = 0; k < m.ties.size(); ++k) {
+    const TieConstraint& tc = tie_constraints_[k];
+    if (!tc.constrained) continue;
+    const Tie& t = m.ties[k];
+    for (int node : t.nodes) {
+      double& vv = m.v[static_cast<std::size_t>(node) * 3 + t.component];
+      switch (tc.kind) {
+        case MechanicalBcKind::velocity: vv = tc.value(time_ + 0.5 * dt); break;
+        case MechanicalBcKind::displacement:
+          vv = (tc.value(time_ + dt) - m.u[static_cast<std::size_t>(node) * 3 + t.component]) / dt;
+          break;
+        default: vv = 0.0; break;
       }
+    }
   }
 }
 
@@ -160,7 +209,8 @@ void Simulation::advance_temperatures(double dt) {
   for (int k = 0; k < nsub; ++k) {
     const double t0 = time_ + k * h;
     compute_heat_flow(m, t0);
-    energy_.boundary_heat += advance_enthalpy(m, h, k + 1 == nsub ? time_ + dt : t0 + h);
+    dist_.halo.sum(m.heat, 1);
+    boundary_heat_step_ += advance_enthalpy(m, h, k + 1 == nsub ? time_ + dt : t0 + h);
   }
   thermal_substeps_ += nsub;
 }
@@ -178,16 +228,9 @@ void Simulation::compute_accelerations(double dt) {
   Model& m = model_;
   const std::size_t n3 = m.a.size();
   for (std::size_t i = 0; i < n3; ++i) m.a[i] = m.dof_constrained[i] ? 0.0 : m.f[i] / m.mass[i / 3];
-  for (const Tie& t : m.ties) {
-    double F = 0.0, M = 0.0;
-    bool constrained = false;
-    for (int node : t.nodes) {
-      const std::size_t d = static_cast<std::size_t>(node) * 3 + t.component;
-      F += m.f[d];
-      M += m.mass[node];
-      constrained = constrained || m.dof_constrained[d];
-    }
-    const double at = constrained ? 0.0 : F / M;
+  for (std::size_t k = 0; k < m.ties.size(); ++k) {
+    const Tie& t = m.ties[k];
+    const double at = tie_constraints_[k].constrained || tie_mass_[k] <= 0.0 ? 0.0 : tie_force_[k] / tie_mass_[k];
     for (int node : t.nodes) m.a[static_cast<std::size_t>(node) * 3 + t.component] = at;
   }
   OutOfPlane& z = m.out_of_plane;
@@ -201,18 +244,115 @@ void Simulation::compute_accelerations(double dt) {
   }
 }
 
-void Simulation::audit_energy() {
+double Simulation::owned_kinetic_energy() const {
   const Model& m = model_;
   double ke = 0.0;
-  for (int i = 0; i < m.num_nodes; ++i) {
+  for (int i : dist_.owned_nodes) {
     const double* vi = &m.v[static_cast<std::size_t>(i) * 3];
     ke += 0.5 * m.mass[i] * (vi[0] * vi[0] + vi[1] * vi[1] + vi[2] * vi[2]);
   }
+  return ke;
+}
+
+double Simulation::owned_enthalpy() const {
+  const Model& m = model_;
+  double e = 0.0;
+  for (int i : dist_.owned_nodes) e += m.capacity[i] * m.H[i];
+  return e;
+}
+
+void Simulation::reduce_step_sums(double ke_local, double enthalpy_local, double boundary_local) {
+  // The one SUM reduction of a step: energies, the out-of-plane force and stiffness, failures, tie sums.
+  const Model& m = model_;
+  std::vector<double>& b = reduction_;
+  b.assign(9 + 2 * m.ties.size(), 0.0);
+  b[0] = sums_.strain_energy, b[1] = sums_.hourglass_energy, b[2] = sums_.dissipation;
+  b[3] = sums_.gps_force, b[4] = sums_.gps_stiffness, b[5] = sums_.failed ? 1.0 : 0.0;
+  b[6] = ke_local, b[7] = enthalpy_local, b[8] = boundary_local;
+  for (std::size_t k = 0; k < m.ties.size(); ++k) {
+    const Tie& t = m.ties[k];
+    for (int node : t.nodes) {
+      if (!m.node_owned[node]) continue;
+      b[9 + 2 * k] += m.f[static_cast<std::size_t>(node) * 3 + t.component];
+      b[10 + 2 * k] += m.mass[node];
+    }
+  }
+  comm_.sum(b);
+  sums_.strain_energy = b[0], sums_.hourglass_energy = b[1], sums_.dissipation = b[2];
+  sums_.gps_force = b[3], sums_.gps_stiffness = b[4];
+  any_failed_ = b[5] > 0.0;
+  kinetic_total_ = b[6];
+  stored_enthalpy_total_ = b[7];
+  boundary_heat_total_ = b[8];
+  tie_force_.resize(m.ties.size());
+  tie_mass_.resize(m.ties.size());
+  for (std::size_t k = 0; k < m.ties.size(); ++k) tie_force_[k] = b[9 + 2 * k], tie_mass_[k] = b[10 + 2 * k];
+}
+
+void Simulation::reduce_limits() {
+  // The one MIN reduction of a step: the mechanical and thermal limits.
+  mech_local_ = sums_.stable;
+  thermal_local_ = thermal_stable_step(model_);
+  double lim[2] = {mech_local_.dt, thermal_local_.dt};
+  comm_.min(lim);
+  mech_limit_ = mech_local_;
+  mech_limit_.dt = lim[0];
+  thermal_limit_ = thermal_local_;
+  thermal_limit_.dt = lim[1];
+}
+
+void Simulation::rescale_masses() {
+  Model& m = model_;
+  const TimeControl& tc = deck_.time;
+  compute_scaled_masses(m, tc.target_dt, tc.safety_factor, tc.bulk_viscosity);
+  dist_.halo.sum(m.mass, 1);  // shared nodes: the sum over every rank's cells, before momentum is conserved
+  // Tie velocities before the change (one per tie; 0 where this rank has none of its nodes).
+  const std::size_t nt = m.ties.size();
+  std::vector<double> tie_v(nt, 0.0);
+  for (std::size_t k = 0; k < nt; ++k)
+    if (!m.ties[k].nodes.empty()) tie_v[k] = m.v[static_cast<std::size_t>(m.ties[k].nodes[0]) * 3 + m.ties[k].component];
+  conserve_momentum(m);
+  // One reduction: physical and scaled totals, and per tie its force, old and new mass.
+  std::vector<double> b(2 + 3 * nt, 0.0);
+  for (int i : dist_.owned_nodes) b[0] += m.mass_physical[i], b[1] += m.mass[i];
+  for (std::size_t k = 0; k < nt; ++k)
+    for (int node : m.ties[k].nodes)
+      if (m.node_owned[node]) {
+        b[2 + 3 * k] += m.f[static_cast<std::size_t>(node) * 3 + m.ties[k].component];
+        b[3 + 3 * k] += m.mass_previous[node];
+        b[4 + 3 * k] += m.mass[node];
+      }
+  comm_.sum(b);
+  added_mass_ratio_ = b[0] > 0.0 ? (b[1] - b[0]) / b[0] : 0.0;
+  energy_.added_mass_ratio = added_mass_ratio_;
+  steps_since_scaling_ = 0;
+  tie_force_.resize(nt);
+  tie_mass_.resize(nt);
+  for (std::size_t k = 0; k < nt; ++k) {
+    tie_force_[k] = b[2 + 3 * k];
+    tie_mass_[k] = b[4 + 3 * k];
+    const double vt = b[4 + 3 * k] > 0.0 ? tie_v[k] * b[3 + 3 * k] / b[4 + 3 * k] : 0.0;  // tie momentum kept
+    for (int node : m.ties[k].nodes) m.v[static_cast<std::size_t>(node) * 3 + m.ties[k].component] = vt;
+  }
+}
+
+std::string Simulation::describe_limit(const StableStep& local, double global_dt) const {
+  // Collective: the lowest rank that holds the controlling cell names it for everyone.
+  const bool mine = local.block >= 0 && local.dt == global_dt;
+  const std::string text = mine ? describe_cell(local.block, local.cell) : std::string("no cell");
+  return comm_.broadcast_from_lowest(mine, text) + (comm_.size() > 1 ? " (rank-local numbering of gmsh tags)" : "");
+}
+
+void Simulation::audit_energy() {
+  const Model& m = model_;
+  double ke = kinetic_total_;
   if (m.out_of_plane.active) ke += 0.5 * m.out_of_plane.mass * m.out_of_plane.rate * m.out_of_plane.rate;
   energy_.kinetic = ke;
   energy_.strain = sums_.strain_energy;
   energy_.hourglass = sums_.hourglass_energy;
   energy_.plastic_work += sums_.dissipation;
+  energy_.boundary_heat += boundary_heat_total_;
+  energy_.stored_enthalpy_change = stored_enthalpy_total_ - enthalpy0_;
   if (!std::isfinite(ke) || !std::isfinite(sums_.strain_energy)) {
     std::ostringstream s;
     s << "non-finite energy at step " << steps_ << ", t = " << time_ << " s (kinetic " << ke << " J, strain "
@@ -246,36 +386,40 @@ void Simulation::step(double t_land) {
   const bool landing = dt_control_ == "output time";
   kick_velocities(dt);
   apply_kinematic_bcs(dt);
+  const double ke_local = owned_kinetic_energy();  // at n+½
   advance_displacements(dt);
+  boundary_heat_step_ = 0.0;
   advance_temperatures(dt);
   std::fill(m.f.begin(), m.f.end(), 0.0);
   sums_ = MechanicsSums{};
   compute_internal_forces(m, dt, tc.bulk_viscosity, sums_);
-  if (sums_.failed) {
-    const Block& b = m.blocks[sums_.failed_block];
-    const PointInput& in = sums_.failed_input;
-    std::ostringstream s;
-    s << "local Newton did not converge at step " << steps_ + 1 << ", t = " << time_ + dt << " s, "
-      << describe_cell(sums_.failed_block, sums_.failed_cell) << ", point " << sums_.failed_point
-      << " (material of block '" << b.name << "'): T = " << in.temperature << " C, dt = " << in.dt
-      << " s, strain = [" << in.strain[0] << ", " << in.strain[1] << ", " << in.strain[2] << ", " << in.strain[3]
-      << ", " << in.strain[4] << ", " << in.strain[5] << "]";
-    throw NumericalError(s.str());
-  }
   add_external_loads(time_ + dt);
+  dist_.halo.sum(m.f, 3);
+  reduce_step_sums(ke_local, owned_enthalpy(), boundary_heat_step_);
+  if (any_failed_) {
+    std::string text = "no cell";
+    if (sums_.failed) {
+      const Block& b = m.blocks[sums_.failed_block];
+      const PointInput& in = sums_.failed_input;
+      std::ostringstream s;
+      s << "local Newton did not converge at step " << steps_ + 1 << ", t = " << time_ + dt << " s, "
+        << describe_cell(sums_.failed_block, sums_.failed_cell) << ", point " << sums_.failed_point
+        << " (material of block '" << b.name << "'): T = " << in.temperature << " C, dt = " << in.dt
+        << " s, strain = [" << in.strain[0] << ", " << in.strain[1] << ", " << in.strain[2] << ", " << in.strain[3]
+        << ", " << in.strain[4] << ", " << in.strain[5] << "]";
+      text = s.str();
+    }
+    throw NumericalError(comm_.broadcast_from_lowest(sums_.failed, text));
+  }
   compute_accelerations(dt_nominal_);
   commit_material_states(m);
   time_ = landing ? t_land : time_ + dt;
   dt_prev_ = dt;
   ++steps_;
   audit_energy();
-  mech_limit_ = sums_.stable;
-  thermal_limit_ = thermal_stable_step(m);
-  energy_.stored_enthalpy_change = stored_enthalpy(m) - enthalpy0_;
+  reduce_limits();
   if (tc.target_dt > 0.0 && ++steps_since_scaling_ >= tc.mass_scaling_interval) {
-    const MassScalingReport r = scale_masses(m, tc.target_dt, tc.safety_factor, tc.bulk_viscosity);
-    energy_.added_mass_ratio = r.added_mass_ratio();
-    steps_since_scaling_ = 0;
+    rescale_masses();
     // Nodal masses changed: accelerations follow from the same forces.
     compute_accelerations(dt_nominal_);
   }
@@ -317,6 +461,29 @@ std::string Simulation::locate_fastest_node() const {
     if (s > vmax) vmax = s, best = i;
   }
   return describe_node(best);
+}
+
+std::vector<double> Simulation::gather_node_field(const std::vector<double>& local, int comps) const {
+  std::vector<double> rows;
+  std::vector<std::int64_t> ids;
+  rows.reserve(dist_.owned_nodes.size() * comps);
+  for (int i : dist_.owned_nodes) {
+    for (int c = 0; c < comps; ++c) rows.push_back(local[static_cast<std::size_t>(i) * comps + c]);
+    ids.push_back(dist_.node_global[i]);
+  }
+  const std::vector<char> g = gather_rows(comm_, {reinterpret_cast<const char*>(rows.data()), rows.size() * sizeof(double)},
+                                          comps * sizeof(double), ids, mesh_.num_nodes());
+  std::vector<double> out(g.size() / sizeof(double));
+  std::memcpy(out.data(), g.data(), g.size());
+  return out;
+}
+
+std::vector<double> Simulation::gather_cell_field(const std::vector<double>& local, int comps) const {
+  const std::vector<char> g = gather_rows(comm_, {reinterpret_cast<const char*>(local.data()), local.size() * sizeof(double)},
+                                          comps * sizeof(double), dist_.cell_global, mesh_.num_cells());
+  std::vector<double> out(g.size() / sizeof(double));
+  std::memcpy(out.data(), g.data(), g.size());
+  return out;
 }
 
 std::vector<double> Simulation::cell_stress() const {

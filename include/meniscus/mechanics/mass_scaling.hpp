@@ -11,12 +11,14 @@
 
 namespace meniscus {
 
-struct MassScalingReport {
-  double physical_mass = 0.0;  ///< kg
-  double scaled_mass = 0.0;    ///< kg
-  double added_mass_ratio() const { return physical_mass > 0.0 ? (scaled_mass - physical_mass) / physical_mass : 0.0; }
-};
+/// Sets every cell's scaled density and rebuilds model.mass from this rank's cells (partial sums at nodes shared
+/// with other ranks); the previous masses go to model.mass_previous.
+void compute_scaled_masses(Model& model, double target_dt, double safety_factor, double bulk_viscosity);
 
-MassScalingReport scale_masses(Model& model, double target_dt, double safety_factor, double bulk_viscosity);
+/// Added mass arrives at rest: v ← v m_old/m_new node by node (ties are restored by the caller, which can sum
+/// their masses over every rank: a tie keeps its total momentum, v = V Σm_old/Σm_new). Keeping v
+/// instead would create momentum wherever a moving node gains mass (a cell that has just solidified next to a
+/// contracting shell). Call once the nodal masses are complete.
+void conserve_momentum(Model& model);
 
 }  // namespace meniscus

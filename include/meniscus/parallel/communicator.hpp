@@ -4,6 +4,9 @@
 #pragma once
 #include <mpi.h>
 
+#include <span>
+#include <string>
+
 namespace meniscus {
 
 /// RAII MPI_Init/MPI_Finalize. Create one in main() (or a test main) before anything else.
@@ -28,6 +31,10 @@ class Communicator {
   double min(double local) const;  ///< MPI_Allreduce(MIN)
   double max(double local) const;  ///< MPI_Allreduce(MAX)
   double sum(double local) const;  ///< MPI_Allreduce(SUM)
+  void sum(std::span<double> values) const;  ///< in place, MPI_Allreduce(SUM)
+  void min(std::span<double> values) const;  ///< in place, MPI_Allreduce(MIN)
+  /// The rank with the smallest `flag` (ties: lowest rank) sends `text` to everyone.
+  std::string broadcast_from_lowest(bool has_it, const std::string& text) const;
   void barrier() const;
 
  private:

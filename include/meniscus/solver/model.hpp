@@ -123,6 +123,7 @@ struct Model {
   std::vector<double> mass_physical;
   std::vector<double> mass_previous;  ///< scratch of the mass-scaling pass (momentum conservation)
   std::vector<std::uint8_t> dof_constrained;  ///< per dof: 1 when a kinematic BC controls it
+  std::vector<std::uint8_t> node_owned;  ///< 1 where this rank counts the node in global sums (all in serial)
 
   // Thermal.
   std::vector<double> T;            ///< °C

@@ -17,6 +17,7 @@
 #include "meniscus/mechanics/internal_force.hpp"
 #include "meniscus/mesh/mesh.hpp"
 #include "meniscus/parallel/communicator.hpp"
+#include "meniscus/parallel/distribution.hpp"
 #include "meniscus/solver/model.hpp"
 
 namespace meniscus {
@@ -64,6 +65,7 @@ class Simulation {
   RunSummary run(const RunOptions& options);
 
   const Model& model() const { return model_; }
+  const Distribution& distribution() const { return dist_; }
   Model& model() { return model_; }
   double time() const { return time_; }
   long steps() const { return steps_; }
@@ -78,6 +80,10 @@ class Simulation {
   std::vector<double> cell_liquid_fraction() const;  ///< E
   std::vector<double> cell_temperature() const;      ///< E, mean of the nodes
 
+  /// Gathers a nodal (owned rows) or cell field to rank 0 in global numbering; other ranks get an empty vector.
+  std::vector<double> gather_node_field(const std::vector<double>& local, int components) const;
+  std::vector<double> gather_cell_field(const std::vector<double>& local, int components) const;
+
   void write_checkpoint(const std::filesystem::path& file) const;
   void read_checkpoint(const std::filesystem::path& file);
 
@@ -90,22 +96,44 @@ class Simulation {
   void add_external_loads(double t);
   void compute_accelerations(double dt);
   void audit_energy();
+  void resolve_tie_constraints();
+  void rescale_masses();
+  double owned_kinetic_energy() const;
+  double owned_enthalpy() const;
+  void reduce_step_sums(double ke_local, double enthalpy_local, double boundary_local);
+  void reduce_limits();
+  std::string describe_limit(const StableStep& local, double global_dt) const;
   std::string describe_cell(int block, int cell) const;
   std::string describe_node(int node) const;
   std::string locate_non_finite() const;
   std::string locate_fastest_node() const;
 
+  struct TieConstraint {
+    bool constrained = false;
+    MechanicalBcKind kind = MechanicalBcKind::fixed;
+    Table1D value;
+  };
+
   Deck deck_;
-  const Mesh& mesh_;
+  const Mesh& mesh_;  ///< the global mesh (every rank reads it whole)
   Communicator comm_;
-  Model model_;
+  Distribution dist_;
+  Mesh local_mesh_;   ///< this rank's cells and their nodes
+  Model model_;       ///< built on local_mesh_
   double time_ = 0.0, dt_prev_ = 0.0, dt_nominal_ = 0.0;  ///< dt_nominal_: the step before landing cuts
   long steps_ = 0, steps_since_scaling_ = 0, thermal_substeps_ = 0;
   double enthalpy0_ = 0.0;
   double ke_checkpoint_ = 0.0;  ///< kinetic energy at the last multiple of 256 steps (runaway check)
   EnergyAudit energy_;
   MechanicsSums sums_;
-  StableStep mech_limit_, thermal_limit_;
+  StableStep mech_limit_, thermal_limit_;  ///< global minimum dt; block/cell are this rank's candidate
+  StableStep mech_local_, thermal_local_;  ///< this rank's own limits
+  std::vector<TieConstraint> tie_constraints_;  ///< per Model::ties entry
+  std::vector<double> tie_force_, tie_mass_;    ///< global sums per tie
+  std::vector<double> reduction_;               ///< scratch of the step's SUM reduction
+  double kinetic_total_ = 0.0, stored_enthalpy_total_ = 0.0, boundary_heat_total_ = 0.0, boundary_heat_step_ = 0.0;
+  double added_mass_ratio_ = 0.0;
+  bool any_failed_ = false;
   std::string dt_control_ = "target";
 };
 

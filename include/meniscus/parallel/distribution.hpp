@@ -1,0 +1,69 @@
+// SPDX-License-Identifier: MIT
+// Domain decomposition: METIS k-way partition of the cells, each rank's local mesh, and the exchange of nodal
+// sums at the nodes that several ranks share.
+//
+// Every rank reads the whole mesh (the cases here have at most a few 10⁵ cells); rank 0 partitions it and
+// broadcasts the cell → rank map. A rank owns its cells and every node of them; a node touched by several ranks
+// is duplicated on each and advanced identically, because every rank receives the same nodal sums in the same
+// order: the partial sums of the sharing ranks added in rank order. Ownership (the lowest sharing rank) only
+// decides who counts a node in global sums and who writes it.
+#pragma once
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "meniscus/mesh/mesh.hpp"
+#include "meniscus/parallel/communicator.hpp"
+
+namespace meniscus {
+
+/// METIS k-way partition of the cell dual graph (cells sharing a facet are neighbours), optional cell weights.
+/// Returns the part of every global cell. Deterministic (fixed seed).
+std::vector<int> partition_cells(const Mesh& mesh, int parts, std::span<const int> weights = {});
+
+/// Sums of nodal partials across ranks (MPI lives here, not in the kernels).
+class Halo {
+ public:
+  Halo() = default;
+  /// `local_to_global` of this rank's nodes; `node_ranks[g]` lists the sorted ranks that touch global node g.
+  Halo(const Communicator& comm, std::span<const std::int64_t> local_to_global,
+       const std::vector<std::vector<int>>& node_ranks);
+
+  /// field[node*components + c] ← Σ over sharing ranks in rank order of their partials. No-op on one rank.
+  void sum(std::vector<double>& field, int components) const;
+  bool empty() const { return neighbours_.empty(); }
+
+ private:
+  struct Neighbour {
+    int rank = 0;
+    std::vector<std::int32_t> nodes;  ///< local nodes shared with this rank, by increasing global id
+  };
+  MPI_Comm comm_ = MPI_COMM_SELF;
+  int rank_ = 0;
+  std::vector<Neighbour> neighbours_;
+  /// For each shared local node: where its partial of each sharing rank is, in rank order. -1 = this rank.
+  struct Term { int neighbour; int position; };
+  std::vector<std::int32_t> shared_nodes_;
+  std::vector<std::vector<Term>> terms_;
+  mutable std::vector<std::vector<double>> send_, recv_;
+  mutable std::vector<double> own_;
+};
+
+struct Distribution {
+  int rank = 0, size = 1;
+  std::vector<std::int64_t> node_global;  ///< local → global node
+  std::vector<std::int64_t> cell_global;  ///< local → global cell (blocks concatenated, in global order)
+  std::vector<std::uint8_t> node_owned;   ///< 1 where this rank counts/writes the node
+  std::vector<std::int32_t> owned_nodes;  ///< local indices of owned nodes
+  Halo halo;
+};
+
+/// Splits `global` for this rank. On one rank the local mesh is a copy of the global one.
+Mesh distribute_mesh(const Mesh& global, const Communicator& comm, Distribution& dist);
+
+/// Gathers rows (each `row_bytes` long, tagged with global row ids) to rank 0 into a global array of
+/// `global_rows` rows; other ranks get an empty vector.
+std::vector<char> gather_rows(const Communicator& comm, std::span<const char> rows, std::size_t row_bytes,
+                              std::span<const std::int64_t> global_ids, std::int64_t global_rows);
+
+}  // namespace meniscus
