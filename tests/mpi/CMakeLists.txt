@@ -1,0 +1,13 @@
+add_executable(compare_results compare_results.cpp)
+target_link_libraries(compare_results PRIVATE meniscus_io meniscus_warnings)
+
+# Rank-count invariance: 1, 2, 3, 4 ranks (oversubscribed beyond the cores) and a 3 → 2 rank restart.
+function(meniscus_rank_test name deck)
+  add_test(NAME ${name}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/rank_invariance.sh $<TARGET_FILE:meniscus_cli>
+                   $<TARGET_FILE:compare_results> ${CMAKE_CURRENT_BINARY_DIR}/${name} ${deck} ${ARGN})
+  set_tests_properties(${name} PROPERTIES LABELS "mpi" TIMEOUT 600 RUN_SERIAL TRUE)
+endfunction()
+meniscus_rank_test(mpi_rank_invariance_box2d ${CMAKE_CURRENT_SOURCE_DIR}/box_2d.toml)
+meniscus_rank_test(mpi_rank_invariance_weiner_boley_2d ${PROJECT_SOURCE_DIR}/cases/weiner_boley_2d.toml
+                   --set time.end=1.0 --set "output.times=[0.5,1.0]")

@@ -1,0 +1,66 @@
+// SPDX-License-Identifier: MIT
+// compare_results A.h5 B.h5 TOL [last]: every step of A must exist in B at the same time, with every dataset equal
+// to within TOL relative to the dataset's largest magnitude (TOL = 0: bit for bit). With `last`, only the last
+// step of each file is compared (a restarted run holds only the steps after its restart). Exit 0 when they agree.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <string>
+
+#include "meniscus/io/h5_read.hpp"
+
+int main(int argc, char** argv) {
+  if (argc != 4 && argc != 5) {
+    std::fprintf(stderr, "usage: compare_results A.h5 B.h5 TOL [last]\n");
+    return 2;
+  }
+  const bool last_only = argc == 5 && std::string(argv[4]) == "last";
+  const std::string a = argv[1], b = argv[2];
+  const double tol = std::atof(argv[3]);
+  try {
+    auto steps_a = meniscus::list_group(a, "/steps"), steps_b = meniscus::list_group(b, "/steps");
+    if (last_only && !steps_a.empty() && !steps_b.empty()) {
+      steps_a = {steps_a.back()};
+      steps_b = {steps_b.back()};
+    }
+    if (steps_a.empty() || steps_a.size() != steps_b.size()) {
+      std::fprintf(stderr, "%s has %zu steps, %s has %zu\n", a.c_str(), steps_a.size(), b.c_str(), steps_b.size());
+      return 1;
+    }
+    double worst = 0.0;
+    for (std::size_t k = 0; k < steps_a.size(); ++k) {
+      const std::string& s = steps_a[k];
+      const std::string g = "/steps/" + s, gb = "/steps/" + steps_b[k];
+      const double ta = meniscus::read_attribute(a, g, "time"), tb = meniscus::read_attribute(b, gb, "time");
+      if (ta != tb) {
+        std::fprintf(stderr, "step %s: time %.17g vs %.17g\n", s.c_str(), ta, tb);
+        return 1;
+      }
+      for (const std::string& d : meniscus::list_group(a, g)) {
+        const auto x = meniscus::read_dataset(a, g + "/" + d), y = meniscus::read_dataset(b, gb + "/" + d);
+        if (x.dims != y.dims) {
+          std::fprintf(stderr, "%s/%s: shapes differ\n", g.c_str(), d.c_str());
+          return 1;
+        }
+        double scale = 0.0, diff = 0.0;
+        for (std::size_t i = 0; i < x.values.size(); ++i) {
+          scale = std::max(scale, std::abs(x.values[i]));
+          diff = std::max(diff, std::abs(x.values[i] - y.values[i]));
+        }
+        const double rel = scale > 0.0 ? diff / scale : diff;
+        worst = std::max(worst, rel);
+        if (rel > tol) {
+          std::fprintf(stderr, "%s/%s: max difference %.3e relative (tolerance %.1e)\n", g.c_str(), d.c_str(), rel, tol);
+          return 1;
+        }
+      }
+    }
+    std::printf("compare_results: %zu steps agree, worst relative difference %.3e\n", steps_a.size(), worst);
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "compare_results: %s\n", e.what());
+    return 1;
+  }
+}
