@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "meniscus/core/error.hpp"
 #include "meniscus/input/parse_deck.hpp"
 #include "meniscus/parallel/communicator.hpp"
 #include "meniscus/solver/load_case.hpp"
@@ -48,6 +49,10 @@ void add_run_commands(CLI::App& app, Action& action) {
                            ? std::filesystem::path("results") / std::filesystem::path(run_args.deck).stem()
                            : std::filesystem::path(run_args.output);
       opt.restart_dir = run_args.restart;
+      if (!opt.restart_dir.empty() && std::filesystem::exists(opt.output_dir) &&
+          std::filesystem::equivalent(opt.restart_dir, opt.output_dir))
+        throw InputError("--restart " + run_args.restart + ": write the restarted run to a new folder (-o); its " +
+                         "results.h5 starts at the restart time and would replace the earlier steps");
       opt.progress = !run_args.quiet;
       opt.stop_time = run_args.stop_time;
       if (comm.is_root() && !run_args.quiet) std::printf("%s\n", describe_deck(c.deck).c_str());

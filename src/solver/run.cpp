@@ -120,7 +120,12 @@ RunSummary Simulation::run(const RunOptions& opt) {
   const bool root = comm_.is_root();
   const TimeControl& tc = deck_.time;
   initialize();
-  if (!opt.restart_dir.empty()) read_checkpoint(opt.restart_dir / "checkpoint.bin");
+  if (!opt.restart_dir.empty()) {
+    read_checkpoint(opt.restart_dir / "checkpoint.bin");
+    if (opt.stop_time > 0.0 && opt.stop_time <= time_)
+      throw InputError("--stop-time " + std::to_string(opt.stop_time) + " s is not after the checkpoint time " +
+                       std::to_string(time_) + " s of " + opt.restart_dir.string());
+  }
   const double end = opt.stop_time > 0.0 ? std::min(opt.stop_time, tc.end_time) : tc.end_time;
   const bool stopping_early = opt.stop_time > 0.0 && opt.stop_time < tc.end_time;
   // A stop time ends the run at the first step boundary past it (never by shortening a step), so that a
@@ -144,7 +149,7 @@ RunSummary Simulation::run(const RunOptions& opt) {
     if (probes && root) probes->write(opt.output_dir, output_index, time_, fields.nodes, fields.cells);
     ++output_index;
   };
-  // Snapshot for "the last good state" on failure, refreshed every 100 steps and at each output.
+  // Snapshot for "the last good state" on failure, refreshed every 100 steps.
   Model snapshot_model;
   double snapshot_time = time_;
   bool have_snapshot = false;
@@ -241,6 +246,7 @@ RunSummary Simulation::run(const RunOptions& opt) {
   std::signal(SIGINT, previous_handler);
   fill(std::chrono::duration<double>(clock::now() - wall0).count());
   if (sum.interrupted) write_output();
+  if (!sum.interrupted && stopping_early) sum.status = "stopped";  // at --stop-time, with a checkpoint
   if (!opt.output_dir.empty() && (sum.interrupted || opt.stop_time > 0.0 || tc.checkpoint_every > 0.0))
     write_checkpoint(opt.output_dir / "checkpoint.bin");
   if (writer) writer->close();
