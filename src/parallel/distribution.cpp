@@ -73,12 +73,17 @@ Halo::Halo(const Communicator& comm, std::span<const std::int64_t> local_to_glob
   }
   send_.resize(neighbours_.size());
   recv_.resize(neighbours_.size());
+  requests_.reserve(2 * neighbours_.size());
+  for (std::size_t k = 0; k < neighbours_.size(); ++k) {
+    send_[k].reserve(neighbours_[k].nodes.size() * 3);
+    recv_[k].reserve(neighbours_[k].nodes.size() * 3);
+  }
 }
 
 void Halo::sum(std::vector<double>& field, int comps) const {
   if (neighbours_.empty()) return;
-  std::vector<MPI_Request> req;
-  req.reserve(2 * neighbours_.size());
+  std::vector<MPI_Request>& req = requests_;  // kept between calls: no allocation in the step
+  req.clear();
   for (std::size_t k = 0; k < neighbours_.size(); ++k) {
     const Neighbour& nb = neighbours_[k];
     recv_[k].resize(nb.nodes.size() * comps);

@@ -308,12 +308,14 @@ void Simulation::rescale_masses() {
   dist_.halo.sum(m.mass, 1);  // shared nodes: the sum over every rank's cells, before momentum is conserved
   // Tie velocities before the change (one per tie; 0 where this rank has none of its nodes).
   const std::size_t nt = m.ties.size();
-  std::vector<double> tie_v(nt, 0.0);
+  std::vector<double>& tie_v = tie_velocity_;  // scratch kept between passes
+  tie_v.assign(nt, 0.0);
   for (std::size_t k = 0; k < nt; ++k)
     if (!m.ties[k].nodes.empty()) tie_v[k] = m.v[static_cast<std::size_t>(m.ties[k].nodes[0]) * 3 + m.ties[k].component];
   conserve_momentum(m);
   // One reduction: physical and scaled totals, and per tie its force, old and new mass.
-  std::vector<double> b(2 + 3 * nt, 0.0);
+  std::vector<double>& b = reduction_;
+  b.assign(2 + 3 * nt, 0.0);
   for (int i : dist_.owned_nodes) b[0] += m.mass_physical[i], b[1] += m.mass[i];
   for (std::size_t k = 0; k < nt; ++k)
     for (int node : m.ties[k].nodes)

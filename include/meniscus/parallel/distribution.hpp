@@ -46,7 +46,7 @@ class Halo {
   std::vector<std::int32_t> shared_nodes_;
   std::vector<std::vector<Term>> terms_;
   mutable std::vector<std::vector<double>> send_, recv_;
-  mutable std::vector<double> own_;
+  mutable std::vector<MPI_Request> requests_;
 };
 
 struct Distribution {

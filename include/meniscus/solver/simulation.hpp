@@ -131,6 +131,7 @@ class Simulation {
   std::vector<TieConstraint> tie_constraints_;  ///< per Model::ties entry
   std::vector<double> tie_force_, tie_mass_;    ///< global sums per tie
   std::vector<double> reduction_;               ///< scratch of the step's SUM reduction
+  std::vector<double> tie_velocity_;            ///< scratch of the mass-scaling pass
   double kinetic_total_ = 0.0, stored_enthalpy_total_ = 0.0, boundary_heat_total_ = 0.0, boundary_heat_step_ = 0.0;
   double added_mass_ratio_ = 0.0;
   bool any_failed_ = false;
