@@ -19,7 +19,7 @@ constexpr int cell_row = 10;  // stress (6), λ, μ, scaled density, liquid
 struct Scalars {
   double time, dt_prev, dt_nominal;
   long steps, steps_since_scaling, thermal_substeps;
-  double enthalpy0, ke_checkpoint, added_mass_ratio, mech_dt, thermal_dt, gps_force, gps_stiffness;
+  double enthalpy0, ke_checkpoint, added_mass_ratio, initial_limit, mech_dt, thermal_dt, gps_force, gps_stiffness;
   EnergyAudit energy;
   OutOfPlane out_of_plane;
 };
@@ -93,7 +93,7 @@ void Simulation::write_checkpoint(const std::filesystem::path& file) const {
   }
   if (!comm_.is_root()) return;
   const Scalars sc{time_, dt_prev_, dt_nominal_, steps_, steps_since_scaling_, thermal_substeps_, enthalpy0_,
-                   ke_checkpoint_, added_mass_ratio_, mech_limit_.dt, thermal_limit_.dt, sums_.gps_force,
+                   ke_checkpoint_, added_mass_ratio_, initial_limit_, mech_limit_.dt, thermal_limit_.dt, sums_.gps_force,
                    sums_.gps_stiffness, energy_, m.out_of_plane};
   const std::filesystem::path tmp = file.string() + ".tmp";
   {
@@ -123,6 +123,7 @@ void Simulation::read_checkpoint(const std::filesystem::path& file) {
   time_ = sc.time, dt_prev_ = sc.dt_prev, dt_nominal_ = sc.dt_nominal, steps_ = sc.steps;
   steps_since_scaling_ = sc.steps_since_scaling, thermal_substeps_ = sc.thermal_substeps;
   enthalpy0_ = sc.enthalpy0, ke_checkpoint_ = sc.ke_checkpoint, added_mass_ratio_ = sc.added_mass_ratio;
+  initial_limit_ = sc.initial_limit;
   mech_limit_.dt = sc.mech_dt, thermal_limit_.dt = sc.thermal_dt;
   sums_.gps_force = sc.gps_force, sums_.gps_stiffness = sc.gps_stiffness;
   energy_ = sc.energy;

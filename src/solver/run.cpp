@@ -198,15 +198,13 @@ RunSummary Simulation::run(const RunOptions& opt) {
         write_checkpoint(opt.output_dir / "checkpoint.bin");
         next_checkpoint += tc.checkpoint_every;
       }
-      if (!warned_ratio && time_ >= 0.01 * tc.end_time &&
-          energy_.kinetic > tc.energy_ratio_warning * (energy_.strain + energy_.plastic_work) &&
-          energy_.strain + energy_.plastic_work > 0.0) {
+      if (!warned_ratio && energy_.max_ke_se_ratio > tc.energy_ratio_warning) {
         warned_ratio = true;
         if (root)
           std::fprintf(stderr,
                        "meniscus: warning: kinetic/strain energy ratio %.3g exceeds %.3g at t = %.6g s: inertia is "
                        "no longer negligible; lower time.target_dt\n",
-                       energy_.kinetic / (energy_.strain + energy_.plastic_work), tc.energy_ratio_warning, time_);
+                       energy_.max_ke_se_ratio, tc.energy_ratio_warning, time_);
       }
       if (opt.progress && root && (steps_ & 63) == 0) {
         const auto now = clock::now();

@@ -73,6 +73,24 @@ void Simulation::initialize() {
   compute_internal_forces(m, 0.0, deck_.time.bulk_viscosity, sums_);
   commit_material_states(m);
   const TimeControl& tc = deck_.time;
+  // The limit of a model whose cells all start liquid (skipped) is infinite at t = 0, yet the first step
+  // solidifies the chilled cells. Evaluate every cell once as if active: that limit caps natural steps until
+  // cells become active, and lets a fixed step be refused before the first increment.
+  {
+    std::vector<bool> skip;
+    for (Block& b : m.blocks) skip.push_back(b.skip_liquid), b.skip_liquid = false;
+    MechanicsSums all;
+    std::fill(m.f.begin(), m.f.end(), 0.0);
+    compute_internal_forces(m, 0.0, tc.bulk_viscosity, all);
+    double lim = all.stable.dt;
+    comm_.min({&lim, 1});
+    initial_limit_ = lim;
+    for (std::size_t k = 0; k < m.blocks.size(); ++k) m.blocks[k].skip_liquid = skip[k];
+    std::fill(m.f.begin(), m.f.end(), 0.0);
+    sums_ = MechanicsSums{};
+    compute_internal_forces(m, 0.0, tc.bulk_viscosity, sums_);  // restores the skipped cells' zero tangents
+    commit_material_states(m);
+  }
   if (tc.target_dt > 0.0) {
     rescale_masses();
     // Recompute the limit with the scaled densities.
@@ -97,14 +115,17 @@ void Simulation::initialize() {
 double Simulation::choose_step(double dt_max) {
   const TimeControl& tc = deck_.time;
   const double f = tc.safety_factor;
-  double dt_mech = f * mech_limit_.dt;
+  // Until some cell is active the running limit is infinite; the all-cells limit at t = 0 stands in for it.
+  const double limit = mech_limit_.dt < 1e299 ? mech_limit_.dt : initial_limit_;
+  double dt_mech = f * limit;
   double dt;
   if (tc.fixed_dt > 0.0) {
     if (tc.fixed_dt > dt_mech) {
       std::ostringstream s;
       s << "fixed_dt = " << tc.fixed_dt << " s exceeds the mechanical stability limit (eqs. 23-24) "
-        << f * mech_limit_.dt << " s (= " << f << " x " << mech_limit_.dt << " s) set by "
-        << describe_limit(mech_local_, mech_limit_.dt) << " at t = " << time_
+        << dt_mech << " s (= " << f << " x " << limit << " s) set by "
+        << (mech_limit_.dt < 1e299 ? describe_limit(mech_local_, mech_limit_.dt) : std::string("the stiffest cell as if solid (every cell is still liquid)"))
+        << " at t = " << time_
         << " s; lower time.fixed_dt or use time.target_dt with mass scaling";
       throw NumericalError(s.str());
     }
@@ -375,9 +396,12 @@ void Simulation::audit_energy() {
     }
     ke_checkpoint_ = ke;
   }
-  const double denom = energy_.strain + energy_.plastic_work;
-  if (time_ >= 0.01 * deck_.time.end_time && denom > 0.0)
-    energy_.max_ke_se_ratio = std::max(energy_.max_ke_se_ratio, ke / denom);
+  const double stored = energy_.strain + energy_.plastic_work;
+  energy_.max_stored = std::max(energy_.max_stored, stored);
+  if (stored > 0.0 && energy_.first_stored_time < 0.0) energy_.first_stored_time = time_;
+  if (stored > 0.0 && stored >= 0.01 * energy_.max_stored &&
+      time_ >= energy_.first_stored_time + 0.01 * deck_.time.end_time)
+    energy_.max_ke_se_ratio = std::max(energy_.max_ke_se_ratio, ke / stored);
   energy_.max_added_mass_ratio = std::max(energy_.max_added_mass_ratio, energy_.added_mass_ratio);
 }
 

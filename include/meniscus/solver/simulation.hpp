@@ -30,7 +30,12 @@ struct EnergyAudit {
   double plastic_work = 0.0;      ///< accumulated inelastic dissipation
   double boundary_heat = 0.0;     ///< heat that entered through the boundary since t = 0
   double stored_enthalpy_change = 0.0;  ///< Σ C (H − H₀)
-  double max_ke_se_ratio = 0.0;   ///< max KE/(SE + plastic work) after the first 1 % of the run
+  /// max KE/(SE + plastic work), counted from 1 % of the run's end time after strain energy first appears, and
+  /// only on steps whose SE + W_p is within 1 % of its largest value so far: the ratio means nothing while the
+  /// first solidified cells hold next to no strain energy.
+  double max_ke_se_ratio = 0.0;
+  double max_stored = 0.0;        ///< largest SE + W_p seen
+  double first_stored_time = -1.0;  ///< when SE + W_p first became positive, s
   double max_added_mass_ratio = 0.0;
   double added_mass_ratio = 0.0;  ///< current
 };
@@ -134,6 +139,7 @@ class Simulation {
   std::vector<double> tie_velocity_;            ///< scratch of the mass-scaling pass
   double kinetic_total_ = 0.0, stored_enthalpy_total_ = 0.0, boundary_heat_total_ = 0.0, boundary_heat_step_ = 0.0;
   double added_mass_ratio_ = 0.0;
+  double initial_limit_ = 1e300;  ///< mechanical limit at t = 0 with every cell active (skip_liquid ignored)
   bool any_failed_ = false;
   std::string dt_control_ = "target";
 };
