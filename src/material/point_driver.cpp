@@ -205,6 +205,7 @@ PointRun run_steel_1d_history(const Steel::Params& p, const PointHistory& h) {
   const double t0 = h.temperature.empty() ? 0.0 : h.temperature(0.0);
   Steel1DState state;
   state.inelastic_strain = -p.thermal_strain(std::min(t0, p.solidus));  // stress-free start
+  state.law = Steel::select_law(p, t0);  // as Steel::make_stress_free: the law that holds at the start
   const double inelastic0 = state.inelastic_strain;
   run.records.push_back({0.0, 0.0, 0.0, 0.0, 0.0, t0, state.law, 0});
   walk_history(h, [&](double strain, double temperature, double dt, double time) {

@@ -36,13 +36,19 @@ Steel::Params Steel::make_params(const MaterialConfig& config) {
   p.poisson_ratio = m.elastic.poisson_ratio;
   p.thermal_strain = m.elastic.thermal_strain;
   p.ferrite_fraction = m.steel.ferrite_fraction;
+  p.columns = UniformColumns<3>::fuse({&p.youngs_modulus, &p.thermal_strain, &p.ferrite_fraction});
+  p.thermal_strain_at_solidus = p.thermal_strain(p.solidus);
+  p.constant_poisson = p.poisson_ratio.is_constant();
+  if (p.constant_poisson) {
+    const double nu = p.poisson_ratio.y().front();
+    p.bulk_per_e = 1.0 / (3.0 * (1.0 - 2.0 * nu));
+    p.shear_per_e = 1.0 / (2.0 * (1.0 + nu));
+  }
   return p;
 }
 
 ActiveLaw Steel::select_law(const Params& p, double t) {
-  if (t >= p.solidus) return ActiveLaw::liquid;
-  if (t < p.creep_cutoff) return ActiveLaw::elastic;
-  return p.ferrite_fraction(t) > p.ferrite_switch ? ActiveLaw::delta_ferrite : ActiveLaw::kozlowski;
+  return t >= p.solidus ? ActiveLaw::liquid : select_law(p, t, p.ferrite_fraction(t));
 }
 
 PointResponse Steel::update(const Params& p, const State& old, const PointInput& in, State& next) {
@@ -55,17 +61,27 @@ PointResponse Steel::update(const Params& p, const State& old, const PointInput&
     r.converged = false;
     return r;
   }
-  // (1) elastic constants at T_{n+1}; (2) thermal strain frozen above the solidus; (3) trial stress
-  const double nu = p.poisson_ratio.is_constant() ? p.poisson_ratio.y().front() : p.poisson_ratio(t);
-  const ElasticModuli g = elastic_moduli(p.youngs_modulus(t), nu);
+  // (1) elastic constants at T_{n+1}; (2) thermal strain frozen above the solidus; (4) the law. The fused
+  // table reads all three at once (the generated tables); user tables on other grids go through Table1D.
+  double e_t, eth, ferrite;
+  if (!p.columns.empty()) {
+    const auto v = p.columns(t);
+    e_t = v[0];
+    eth = t < p.solidus ? v[1] : p.thermal_strain_at_solidus;
+    ferrite = v[2];
+  } else {
+    e_t = p.youngs_modulus(t);
+    eth = t < p.solidus ? p.thermal_strain(t) : p.thermal_strain_at_solidus;
+    ferrite = t < p.solidus ? p.ferrite_fraction(t) : 0.0;
+  }
+  const ElasticModuli g = p.constant_poisson ? ElasticModuli{e_t * p.bulk_per_e, e_t * p.shear_per_e}
+                                             : elastic_moduli(e_t, p.poisson_ratio(t));
   r.bulk_modulus = g.bulk;
   r.shear_modulus = g.shear;
-  const double eth = p.thermal_strain(std::min(t, p.solidus));
+  // (3) trial stress
   const TrialStress trial = trial_stress(g, in.strain, eth, old.inelastic_strain);
   const double three_mu = 3.0 * g.shear;
-
-  // (4) choose the law
-  const ActiveLaw law = select_law(p, t);
+  const ActiveLaw law = select_law(p, t, ferrite);
   next.law = law;
   if (law == ActiveLaw::liquid) {
     // near-zero-strength J2 with radial return; the hardening variable forgets the solid history
@@ -119,9 +135,13 @@ PointResponse Steel::update(const Params& p, const State& old, const PointInput&
 }
 
 void Steel::make_stress_free(const Params& p, const Voigt6& strain, double temperature, State& s) {
-  const double eth = p.thermal_strain(std::min(temperature, p.solidus));
+  const double eth = temperature < p.solidus ? p.thermal_strain(temperature) : p.thermal_strain_at_solidus;
   s.inelastic_strain = strain;
   for (int i = 0; i < 3; ++i) s.inelastic_strain[i] -= eth;
+  // The solver also resets skipped (fully liquid) cells this way: they forget the solid history, as the liquid
+  // law does, and report the law that holds there (the `active_law` output field).
+  if (temperature >= p.solidus) s.equivalent_strain = 0.0;
+  s.law = select_law(p, temperature);
 }
 
 }  // namespace meniscus

@@ -33,14 +33,16 @@ CreepIncrement zhu_increment(const ZhuCoefficients& c, double trial_mpa, double 
   // a1 = a0 / (1 + a0 n (k + dK/dε σ*/K) / σ*)
   const double dk_m = std::copysign(dk_factor * k_m / base_m, eps_m == 0.0 ? 1.0 : eps_m);
   const double guess = a0 / (1.0 + a0 * c.n * (stiffness_mpa + dk_m * ratio_m) / sigma_m);
+  const Pow1p strength_power(c.m), rate_power(c.inv_n);  // series coefficients once per solve
+  const double inv_base_m = 1.0 / base_m;
   auto residual = [&](double a) -> ValueSlope {
     const double e = eps_m + a;
     const double base = 1.0 + 1000.0 * std::abs(e);
-    const double k_eps = k_m * pow1p((base - base_m) / base_m, c.m);  // K(ε), series or exp/log1p
+    const double k_eps = k_m * strength_power((base - base_m) * inv_base_m);  // K(ε), series or exp/log1p
     const double dk = std::copysign(dk_factor * k_eps / base, e);      // dK/dε
     const double v = a * inv_a0 - 1.0;
     const double rate_part = a0_usable && std::abs(v) < pow1p_series_limit
-                                 ? ratio_m * pow1p(v, c.inv_n)
+                                 ? ratio_m * rate_power.series(v)
                                  : std::exp((std::log(a) - log_rate_dt) * c.inv_n);  // (a/(0.1 dt))^(1/n)
     return {sigma_m - stiffness_mpa * a - k_eps * rate_part,
             -stiffness_mpa - dk * rate_part - k_eps * c.inv_n * rate_part / a};

@@ -41,7 +41,8 @@ inline TrialStress trial_stress(const ElasticModuli& g, const Voigt6& strain, do
   t.mean = g.bulk * tr;
   const double two_mu = 2.0 * g.shear;
   for (int i = 0; i < 6; ++i) t.deviator[i] = two_mu * e[i];
-  for (int i = 0; i < 3; ++i) t.deviator[i] -= two_mu * tr / 3.0;
+  const double two_mu_mean = two_mu * tr * (1.0 / 3.0);
+  for (int i = 0; i < 3; ++i) t.deviator[i] -= two_mu_mean;
   t.equivalent = std::sqrt(1.5 * ddot(t.deviator, t.deviator));
   return t;
 }

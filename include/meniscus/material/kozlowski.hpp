@@ -39,8 +39,9 @@ inline KozlowskiCoefficients kozlowski_coefficients_log_fc(double temperature_c,
   c.f1 = 130.5 - 5.128e-3 * tk;
   c.f2 = -0.6289 + 1.114e-3 * tk;
   c.f3 = 8.132 - 1.54e-3 * tk;
-  c.inv_f3 = 1.0 / c.f3;
-  c.log_A = log_fc - kozlowski_activation_temperature / tk;
+  const double r = 1.0 / (tk * c.f3);  // one division for both reciprocals
+  c.inv_f3 = tk * r;
+  c.log_A = log_fc - kozlowski_activation_temperature * (c.f3 * r);
   return c;
 }
 

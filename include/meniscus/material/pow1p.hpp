@@ -14,15 +14,22 @@ namespace meniscus {
 
 inline constexpr double pow1p_series_limit = 1e-3;
 
-inline double pow1p(double u, double p) {
-  if (std::abs(u) < pow1p_series_limit) {
-    const double c1 = p;
-    const double c2 = c1 * (p - 1.0) * 0.5;
-    const double c3 = c2 * (p - 2.0) * (1.0 / 3.0);
-    const double c4 = c3 * (p - 3.0) * 0.25;
-    return 1.0 + u * (c1 + u * (c2 + u * (c3 + u * c4)));
+/// (1 + u)^p for one exponent p at many u: the binomial coefficients are computed once (a Newton solve
+/// evaluates the same power at every iterate).
+struct Pow1p {
+  double p = 0.0, c2 = 0.0, c3 = 0.0, c4 = 0.0;
+  explicit Pow1p(double exponent) : p(exponent) {
+    c2 = p * (p - 1.0) * 0.5;
+    c3 = c2 * (p - 2.0) * (1.0 / 3.0);
+    c4 = c3 * (p - 3.0) * 0.25;
   }
-  return std::exp(p * std::log1p(u));
-}
+  /// The series; only for |u| < pow1p_series_limit.
+  double series(double u) const { return 1.0 + u * (p + u * (c2 + u * (c3 + u * c4))); }
+  double operator()(double u) const {
+    return std::abs(u) < pow1p_series_limit ? series(u) : std::exp(p * std::log1p(u));
+  }
+};
+
+inline double pow1p(double u, double p) { return Pow1p(p)(u); }
 
 }  // namespace meniscus

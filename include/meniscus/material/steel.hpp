@@ -14,6 +14,7 @@
 #include "meniscus/core/table.hpp"
 #include "meniscus/input/deck.hpp"
 #include "meniscus/material/material_point.hpp"
+#include "meniscus/material/uniform_columns.hpp"
 
 namespace meniscus {
 
@@ -30,6 +31,12 @@ struct Steel {
     Table1D poisson_ratio;                 ///< − vs °C
     Table1D thermal_strain;                ///< − vs °C (read at min(T, T_sol))
     Table1D ferrite_fraction;              ///< (δ + α) share of the solid vs °C
+    // Derived once in make_params, so that an update spends no search, division or transcendental on them:
+    UniformColumns<3> columns;             ///< {E, thermal strain, ferrite share} when the three share a uniform grid
+    double thermal_strain_at_solidus = 0.0;  ///< − , the frozen value above T_sol
+    bool constant_poisson = false;         ///< ν is one number: K = E·bulk_per_E, μ = E·shear_per_E
+    double bulk_per_e = 0.0;               ///< 1/(3(1−2ν))
+    double shear_per_e = 0.0;              ///< 1/(2(1+ν))
   };
   struct State {
     Voigt6 inelastic_strain;    ///< ε_ie, −; includes −ε_th of the stress-free state
@@ -46,6 +53,12 @@ struct Steel {
 
   /// The law the switching rule picks at temperature T (°C), for a step with inelastic flow.
   static ActiveLaw select_law(const Params& p, double temperature);
+  /// The same, with the (δ + α) share of the solid at T already looked up.
+  static ActiveLaw select_law(const Params& p, double temperature, double ferrite_share) {
+    if (temperature >= p.solidus) return ActiveLaw::liquid;
+    if (temperature < p.creep_cutoff) return ActiveLaw::elastic;
+    return ferrite_share > p.ferrite_switch ? ActiveLaw::delta_ferrite : ActiveLaw::kozlowski;
+  }
 };
 
 }  // namespace meniscus
