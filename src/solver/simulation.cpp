@@ -85,6 +85,7 @@ void Simulation::initialize() {
     double lim = all.stable.dt;
     comm_.min({&lim, 1});
     initial_limit_ = lim;
+    initial_local_ = all.stable;
     for (std::size_t k = 0; k < m.blocks.size(); ++k) m.blocks[k].skip_liquid = skip[k];
     std::fill(m.f.begin(), m.f.end(), 0.0);
     sums_ = MechanicsSums{};
@@ -124,7 +125,8 @@ double Simulation::choose_step(double dt_max) {
       std::ostringstream s;
       s << "fixed_dt = " << tc.fixed_dt << " s exceeds the mechanical stability limit (eqs. 23-24) "
         << dt_mech << " s (= " << f << " x " << limit << " s) set by "
-        << (mech_limit_.dt < 1e299 ? describe_limit(mech_local_, mech_limit_.dt) : std::string("the stiffest cell as if solid (every cell is still liquid)"))
+        << (mech_limit_.dt < 1e299 ? describe_limit(mech_local_, mech_limit_.dt)
+                                  : describe_limit(initial_local_, initial_limit_) + " (evaluated as if active: every cell is still liquid)")
         << " at t = " << time_
         << " s; lower time.fixed_dt or use time.target_dt with mass scaling";
       throw NumericalError(s.str());

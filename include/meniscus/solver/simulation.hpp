@@ -140,6 +140,7 @@ class Simulation {
   double kinetic_total_ = 0.0, stored_enthalpy_total_ = 0.0, boundary_heat_total_ = 0.0, boundary_heat_step_ = 0.0;
   double added_mass_ratio_ = 0.0;
   double initial_limit_ = 1e300;  ///< mechanical limit at t = 0 with every cell active (skip_liquid ignored)
+  StableStep initial_local_;      ///< this rank's candidate for it
   bool any_failed_ = false;
   std::string dt_control_ = "target";
 };
