@@ -22,34 +22,6 @@ Table1D::Table1D(std::vector<double> x, std::vector<double> y) : x_(std::move(x)
   }
 }
 
-std::size_t Table1D::segment(double x) const {
-  const std::size_t n = x_.size();
-  if (inv_dx_ > 0.0) {
-    const double s = (x - x_.front()) * inv_dx_;
-    if (s <= 0.0) return 0;
-    const auto i = static_cast<std::size_t>(s);
-    return std::min(i, n - 2);
-  }
-  const auto it = std::upper_bound(x_.begin() + 1, x_.end() - 1, x);
-  return static_cast<std::size_t>(it - x_.begin()) - 1;
-}
-
-double Table1D::operator()(double x) const {
-  const std::size_t n = x_.size();
-  if (n == 1 || x <= x_.front()) return y_.front();
-  if (x >= x_.back()) return y_.back();
-  const std::size_t i = segment(x);
-  const double t = (x - x_[i]) / (x_[i + 1] - x_[i]);
-  return y_[i] + t * (y_[i + 1] - y_[i]);
-}
-
-double Table1D::slope(double x) const {
-  const std::size_t n = x_.size();
-  if (n == 1 || x < x_.front() || x > x_.back()) return 0.0;
-  const std::size_t i = segment(x);
-  return (y_[i + 1] - y_[i]) / (x_[i + 1] - x_[i]);
-}
-
 bool Table1D::is_increasing() const {
   for (std::size_t i = 1; i < y_.size(); ++i)
     if (!(y_[i] > y_[i - 1])) return false;

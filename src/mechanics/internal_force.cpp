@@ -52,6 +52,13 @@ void update_block(Model& m, int block_index, Block& blk, MaterialPoints<M>& mp, 
   const double* v = m.v.data();
   const double* T = m.T.data();
   double* f = m.f.data();
+  double omega2_max = 0.0;  // rad²/s², largest Irons bound in the block
+  int omega2_cell = -1;
+  // The block's sums live in registers (stores to f could alias `s`), continued from the previous blocks in
+  // the same order, so they are the same numbers.
+  double sum_strain_energy = s.strain_energy, sum_dissipation = s.dissipation;
+  double sum_hourglass_energy = s.hourglass_energy, sum_gps_force = s.gps_force, sum_gps_stiffness = s.gps_stiffness;
+  int max_iterations = s.max_iterations;
 
   for (int c = 0; c < g.cells; ++c) {
     const std::int32_t* conn = &blk.cells_to_nodes[static_cast<std::size_t>(c) * n];
@@ -110,15 +117,16 @@ void update_block(Model& m, int block_index, Block& blk, MaterialPoints<M>& mp, 
         s.failed_point = q;
         s.failed_input = in;
       }
-      if (r.iterations > s.max_iterations) s.max_iterations = r.iterations;
+      if (r.iterations > max_iterations) max_iterations = r.iterations;
       const double K = r.bulk_modulus, G = r.shear_modulus;
       lam = K - 2.0 * G / 3.0;
       mu = G;
-      // Elastic strain energy ½σ:D⁻¹:σ = p²/(2K) + s:s/(4G).
+      // Elastic strain energy ½σ:D⁻¹:σ = p²/(2K) + s:s/(4G) = (2G p² + K s:s)/(4KG): one division, not two
+      // (a diagnostic: only the energy audit reads it).
       const double pr = trace(r.stress) / 3.0;
       const Voigt6 dev = deviator(r.stress);
-      s.strain_energy += w * (pr * pr / (2.0 * K) + ddot(dev, dev) / (4.0 * G));
-      s.dissipation += w * r.dissipation;
+      sum_strain_energy += w * (2.0 * G * pr * pr + K * ddot(dev, dev)) / (4.0 * K * G);
+      sum_dissipation += w * r.dissipation;
       // Bulk viscosity from the volumetric strain rate at n+½.
       double div = ez_rate;
       for (int a = 0; a < n; ++a)
@@ -128,7 +136,10 @@ void update_block(Model& m, int block_index, Block& blk, MaterialPoints<M>& mp, 
       st[0] += visc;
       st[1] += visc;
       st[2] += visc;
-      for (int k = 0; k < 6; ++k) sig_avg[k] += w * r.stress[k];
+      if (np == 1)
+        for (int k = 0; k < 6; ++k) sig_avg[k] = r.stress[k];
+      else
+        for (int k = 0; k < 6; ++k) sig_avg[k] += w * r.stress[k];
       // f_a,i −= w Σ_j σ_ij b_a,j   (Voigt: xx yy zz yz xz xy)
       const double S[3][3] = {{st[0], st[5], st[4]}, {st[5], st[1], st[3]}, {st[4], st[3], st[2]}};
       for (int a = 0; a < n; ++a)
@@ -138,12 +149,16 @@ void update_block(Model& m, int block_index, Block& blk, MaterialPoints<M>& mp, 
           fe[a * 3 + i] -= w * t;
         }
       if (gps) {
-        s.gps_force -= w * st[2];
-        s.gps_stiffness += w * (lam + 2.0 * mu);
+        sum_gps_force -= w * st[2];
+        sum_gps_stiffness += w * (lam + 2.0 * mu);
       }
     }
-    const double V = g.volume[c];
-    for (int k = 0; k < 6; ++k) sig_out[k] = sig_avg[k] / V;
+    if (np == 1) {  // one point: the cell average is the point stress (w = V)
+      for (int k = 0; k < 6; ++k) sig_out[k] = sig_avg[k];
+    } else {
+      const double inv_v = 1.0 / g.volume[c];
+      for (int k = 0; k < 6; ++k) sig_out[k] = sig_avg[k] * inv_v;
+    }
     blk.lame_lambda[c] = lam;
     blk.lame_mu[c] = mu;
 
@@ -156,7 +171,7 @@ void update_block(Model& m, int block_index, Block& blk, MaterialPoints<M>& mp, 
         for (int d = 0; d < D; ++d) {
           double qk = 0.0;
           for (int a = 0; a < n; ++a) qk += gam[a] * ue[a * 3 + d];
-          s.hourglass_energy += 0.5 * khg * qk * qk;
+          sum_hourglass_energy += 0.5 * khg * qk * qk;
           for (int a = 0; a < n; ++a) fe[a * 3 + d] -= khg * gam[a] * qk;
         }
       }
@@ -164,13 +179,24 @@ void update_block(Model& m, int block_index, Block& blk, MaterialPoints<M>& mp, 
     for (int a = 0; a < n; ++a)
       for (int d = 0; d < D; ++d) f[conn[a] * 3 + d] += fe[a * 3 + d];
 
-    // Irons' bound with the tangent moduli.
+    // Irons' bound with the tangent moduli. Δt(ω²) falls monotonically, so the block's limit is that of its
+    // largest ω² (first such cell): one square root per block instead of one per cell.
     const double omega2 = (lam * g.stab_vol[c] + mu * g.stab_dev[c] +
                            blk.hourglass_stiffness * (lam + 2.0 * mu) * g.stab_hourglass[c]) / rho_s;
-    if (omega2 > 0.0) {
-      const double dtc = 2.0 / std::sqrt(omega2) * damping;
-      if (dtc < s.stable.dt) s.stable = {dtc, block_index, c};
+    if (omega2 > omega2_max) {
+      omega2_max = omega2;
+      omega2_cell = c;
     }
+  }
+  s.strain_energy = sum_strain_energy;
+  s.dissipation = sum_dissipation;
+  s.hourglass_energy = sum_hourglass_energy;
+  s.gps_force = sum_gps_force;
+  s.gps_stiffness = sum_gps_stiffness;
+  s.max_iterations = max_iterations;
+  if (omega2_max > 0.0) {
+    const double dtc = 2.0 / std::sqrt(omega2_max) * damping;
+    if (dtc < s.stable.dt) s.stable = {dtc, block_index, omega2_cell};
   }
 }
 

@@ -53,38 +53,71 @@ void compute_heat_flow(Model& m, double t) {
 double advance_enthalpy(Model& m, double dt, double t_new) {
   double boundary = 0.0;
   // Surface flows are the only non-zero sum of Q (conduction rows sum to zero), so the boundary heat is ΣQ·Δt
-  // over the free nodes plus the enthalpy the prescribed-temperature nodes had to receive.
-  for (int i = 0; i < m.num_nodes; ++i) {
-    m.H[i] += dt * m.heat[i] / m.capacity[i];
-    boundary += dt * m.heat[i];
+  // over the free nodes plus the enthalpy the prescribed-temperature nodes had to receive. T(H) is taken in the
+  // same pass (one material: no per-node lookup of it) and again for the prescribed nodes below.
+  const int n = m.num_nodes;
+  double* H = m.H.data();
+  double* T = m.T.data();
+  const double* Q = m.heat.data();
+  const double* C = m.capacity.data();
+  if (m.thermal_materials.size() == 1) {
+    const Table1D& t_of_h = m.thermal_materials.front().temperature_of_enthalpy;
+    for (int i = 0; i < n; ++i) {
+      H[i] += dt * Q[i] / C[i];
+      boundary += dt * Q[i];
+      T[i] = t_of_h(H[i]);
+    }
+  } else {
+    for (int i = 0; i < n; ++i) {
+      H[i] += dt * Q[i] / C[i];
+      boundary += dt * Q[i];
+      T[i] = m.thermal_materials[m.node_material[i]].temperature_of_enthalpy(H[i]);
+    }
   }
   for (const FixedTemperature& ft : m.fixed_temperatures) {
     const double Tb = ft.value(t_new);
     for (int node : ft.nodes) {
-      const double Hb = m.thermal_materials[m.node_material[node]].enthalpy(Tb);
-      boundary += m.capacity[node] * (Hb - m.H[node]);
-      m.H[node] = Hb;
+      const ThermalMaterial& mat = m.thermal_materials[m.node_material[node]];
+      const double Hb = mat.enthalpy(Tb);
+      boundary += m.capacity[node] * (Hb - H[node]);
+      H[node] = Hb;
+      T[node] = mat.temperature_of_enthalpy(Hb);
     }
   }
-  for (int i = 0; i < m.num_nodes; ++i)
-    m.T[i] = m.thermal_materials[m.node_material[i]].temperature_of_enthalpy(m.H[i]);
   return boundary;
 }
+
+namespace {
+
+template <int N>
+void stable_step_block(const Model& m, int bi, StableStep& s) {
+  const Block& b = m.blocks[bi];
+  const ThermalMaterial& mat = m.thermal_materials[b.thermal_material];
+  const std::int32_t* conn = b.cells_to_nodes.data();
+  const double* stab = b.geometry.stab_thermal.data();
+  const double* T = m.T.data();
+  const bool k_constant = mat.conductivity.is_constant();
+  const double k0 = mat.conductivity(0.0);
+  for (int c = 0; c < b.geometry.cells; ++c, conn += N) {
+    double Tm = 0.0;
+    for (int a = 0; a < N; ++a) Tm += T[conn[a]];
+    Tm /= N;
+    const double cp = mat.sensible_heat(Tm);
+    const double k = k_constant ? k0 : mat.conductivity(Tm);
+    const double dt = 2.0 * mat.density * cp / (k * stab[c]);
+    if (dt < s.dt) s = {dt, bi, c};
+  }
+}
+
+}  // namespace
 
 StableStep thermal_stable_step(const Model& m) {
   StableStep s;
   for (std::size_t bi = 0; bi < m.blocks.size(); ++bi) {
-    const Block& b = m.blocks[bi];
-    const ThermalMaterial& mat = m.thermal_materials[b.thermal_material];
-    const int n = b.geometry.nodes;
-    for (int c = 0; c < b.geometry.cells; ++c) {
-      double Tm = 0.0;
-      for (int a = 0; a < n; ++a) Tm += m.T[b.cells_to_nodes[static_cast<std::size_t>(c) * n + a]];
-      Tm /= n;
-      const double cp = mat.sensible_heat(Tm);
-      const double dt = 2.0 * mat.density * cp / (mat.conductivity(Tm) * b.geometry.stab_thermal[c]);
-      if (dt < s.dt) s = {dt, static_cast<int>(bi), c};
-    }
+    if (m.blocks[bi].geometry.nodes == 4)
+      stable_step_block<4>(m, static_cast<int>(bi), s);
+    else
+      stable_step_block<8>(m, static_cast<int>(bi), s);
   }
   return s;
 }

@@ -14,6 +14,7 @@
 #include "meniscus/io/line_probe.hpp"
 #include "meniscus/mesh/gmsh_reader.hpp"
 #include "meniscus/mesh/mesh_checks.hpp"
+#include "meniscus/parallel/communicator.hpp"
 
 namespace meniscus {
 namespace {
@@ -112,7 +113,11 @@ TEST(LineProbes, CsvColumnsAndValues) {
   std::vector<double> t, stress(static_cast<std::size_t>(6 * m.num_cells()), 1.5);
   for (int i = 0; i < m.num_nodes(); ++i) t.push_back(linear(&m.coordinates[3 * i]));
   const LineProbes probes(m, {probe("line", {0, 0, 0}, {0.6, 0.8, 0}, 3)});
-  const auto dir = fs::path(MENISCUS_BINARY_DIR) / "test_output" / "io" / "probes_csv";
+  // Serial write on every rank: one folder per process (rank and rank count), so test_io and test_io_np2 can
+  // run at the same time (ctest -j) without clearing each other's files.
+  const Communicator comm = Communicator::world();
+  const auto dir = fs::path(MENISCUS_BINARY_DIR) / "test_output" / "io" /
+                   ("probes_csv_np" + std::to_string(comm.size()) + "_r" + std::to_string(comm.rank()));
   fs::remove_all(dir);
   const FieldView nodes[] = {{"temperature", 1, t}};
   const FieldView cells[] = {{"stress", 6, stress}};

@@ -6,6 +6,7 @@
 // replace any of them. Evaluation is O(1) for uniformly spaced tables (the generated ones) and a short binary
 // search otherwise.
 #pragma once
+#include <algorithm>
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -30,6 +31,7 @@ class Table1D {
     return Table1D(std::move(x), std::move(y));
   }
 
+  // Evaluated in every material point and node each step, so defined inline below.
   double operator()(double x) const;
   /// Slope dy/dx of the segment containing x (0 outside the table and for constants).
   double slope(double x) const;
@@ -51,5 +53,37 @@ class Table1D {
   std::vector<double> x_, y_;
   double inv_dx_ = 0.0;  ///< 1/spacing when uniform, else 0
 };
+
+inline std::size_t Table1D::segment(double x) const {
+  const std::size_t n = x_.size();
+  if (inv_dx_ > 0.0) {
+    const double s = (x - x_.front()) * inv_dx_;
+    if (s <= 0.0) return 0;
+    const auto i = static_cast<std::size_t>(s);
+    return i < n - 2 ? i : n - 2;
+  }
+  // Non-uniform: the first interior break point above x, i.e. upper_bound over x_[1 .. n-2]; short tables (the
+  // usual non-uniform ones: 2-point tables return at once) scan linearly, which finds the same point.
+  if (n > 16) return static_cast<std::size_t>(std::upper_bound(x_.begin() + 1, x_.end() - 1, x) - x_.begin()) - 1;
+  std::size_t i = 1;
+  while (i < n - 1 && !(x < x_[i])) ++i;
+  return i - 1;
+}
+
+inline double Table1D::operator()(double x) const {
+  const std::size_t n = x_.size();
+  if (n == 1 || x <= x_.front()) return y_.front();
+  if (x >= x_.back()) return y_.back();
+  const std::size_t i = segment(x);
+  const double t = (x - x_[i]) / (x_[i + 1] - x_[i]);
+  return y_[i] + t * (y_[i + 1] - y_[i]);
+}
+
+inline double Table1D::slope(double x) const {
+  const std::size_t n = x_.size();
+  if (n == 1 || x < x_.front() || x > x_.back()) return 0.0;
+  const std::size_t i = segment(x);
+  return (y_[i + 1] - y_[i]) / (x_[i + 1] - x_[i]);
+}
 
 }  // namespace meniscus
