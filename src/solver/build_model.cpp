@@ -100,6 +100,13 @@ void integrate_facets(const Mesh& mesh, const FacetSet& fs, std::vector<std::int
 
 }  // namespace
 
+void refresh_inverses(Model& m) {
+  m.inverse_mass.resize(m.mass.size());
+  m.inverse_capacity.resize(m.capacity.size());
+  for (std::size_t i = 0; i < m.mass.size(); ++i) m.inverse_mass[i] = 1.0 / m.mass[i];
+  for (std::size_t i = 0; i < m.capacity.size(); ++i) m.inverse_capacity[i] = 1.0 / m.capacity[i];
+}
+
 Model build_model(const Deck& deck, const Mesh& mesh) {
   Model m;
   m.dim = mesh.dim();
@@ -164,6 +171,8 @@ Model build_model(const Deck& deck, const Mesh& mesh) {
                        " belongs to no block of the deck (every cell group must have a [[block]])");
   m.mass = m.mass_physical;
   m.mass_previous = m.mass_physical;
+  m.node_owned.assign(m.num_nodes, 1);  // a distributed run marks its shared, not-owned nodes
+  refresh_inverses(m);
   m.out_of_plane.active = any_gps;
 
   m.T.assign(m.num_nodes, deck.initial.temperature);

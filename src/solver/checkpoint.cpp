@@ -143,6 +143,7 @@ void Simulation::read_checkpoint(const std::filesystem::path& file) {
       for (int d = 0; d < 3; ++d) (*a)[static_cast<std::size_t>(i) * 3 + d] = r[k++];
     m.mass[i] = r[12], m.T[i] = r[13], m.H[i] = r[14];
   }
+  refresh_inverses(m);
   for (Block& b : m.blocks) {
     const CellBlock* gb = mesh_.find_block(b.name);
     const std::uint64_t gcells = gb->num_cells(mesh_.kind);

@@ -26,6 +26,7 @@ Simulation::Simulation(const Deck& deck, const Mesh& mesh, const Communicator& c
   dist_.halo.sum(m.mass_physical, 1);
   m.mass = m.mass_physical;
   m.mass_previous = m.mass_physical;
+  refresh_inverses(m);
   resolve_tie_constraints();
 }
 
@@ -250,7 +251,12 @@ void Simulation::add_external_loads(double t) {
 void Simulation::compute_accelerations(double dt) {
   Model& m = model_;
   const std::size_t n3 = m.a.size();
-  for (std::size_t i = 0; i < n3; ++i) m.a[i] = m.dof_constrained[i] ? 0.0 : m.f[i] / m.mass[i / 3];
+  const double* f = m.f.data();
+  const double* inv_m = m.inverse_mass.data();
+  const std::uint8_t* fixed = m.dof_constrained.data();
+  double* a = m.a.data();
+  for (std::size_t i = 0; i < n3 / 3; ++i)
+    for (int d = 0; d < 3; ++d) a[i * 3 + d] = fixed[i * 3 + d] ? 0.0 : f[i * 3 + d] * inv_m[i];
   for (std::size_t k = 0; k < m.ties.size(); ++k) {
     const Tie& t = m.ties[k];
     const double at = tie_constraints_[k].constrained || tie_mass_[k] <= 0.0 ? 0.0 : tie_force_[k] / tie_mass_[k];
@@ -329,6 +335,7 @@ void Simulation::rescale_masses() {
   const TimeControl& tc = deck_.time;
   compute_scaled_masses(m, tc.target_dt, tc.safety_factor, tc.bulk_viscosity);
   dist_.halo.sum(m.mass, 1);  // shared nodes: the sum over every rank's cells, before momentum is conserved
+  refresh_inverses(m);
   // Tie velocities before the change (one per tie; 0 where this rank has none of its nodes).
   const std::size_t nt = m.ties.size();
   std::vector<double>& tie_v = tie_velocity_;  // scratch kept between passes

@@ -53,24 +53,26 @@ void compute_heat_flow(Model& m, double t) {
 double advance_enthalpy(Model& m, double dt, double t_new) {
   double boundary = 0.0;
   // Surface flows are the only non-zero sum of Q (conduction rows sum to zero), so the boundary heat is ΣQ·Δt
-  // over the free nodes plus the enthalpy the prescribed-temperature nodes had to receive. T(H) is taken in the
-  // same pass (one material: no per-node lookup of it) and again for the prescribed nodes below.
+  // over the free nodes plus the enthalpy the prescribed-temperature nodes had to receive, counted at the nodes
+  // this rank owns (a node shared by several ranks carries the same total Q on each). T(H) is taken in the same
+  // pass (one material: no per-node lookup of it) and again for the prescribed nodes below.
   const int n = m.num_nodes;
   double* H = m.H.data();
   double* T = m.T.data();
   const double* Q = m.heat.data();
-  const double* C = m.capacity.data();
+  const double* inv_C = m.inverse_capacity.data();
+  const std::uint8_t* owned = m.node_owned.data();
   if (m.thermal_materials.size() == 1) {
     const Table1D& t_of_h = m.thermal_materials.front().temperature_of_enthalpy;
     for (int i = 0; i < n; ++i) {
-      H[i] += dt * Q[i] / C[i];
-      boundary += dt * Q[i];
+      H[i] += dt * Q[i] * inv_C[i];
+      boundary += owned[i] ? dt * Q[i] : 0.0;
       T[i] = t_of_h(H[i]);
     }
   } else {
     for (int i = 0; i < n; ++i) {
-      H[i] += dt * Q[i] / C[i];
-      boundary += dt * Q[i];
+      H[i] += dt * Q[i] * inv_C[i];
+      boundary += owned[i] ? dt * Q[i] : 0.0;
       T[i] = m.thermal_materials[m.node_material[i]].temperature_of_enthalpy(H[i]);
     }
   }
@@ -79,7 +81,7 @@ double advance_enthalpy(Model& m, double dt, double t_new) {
     for (int node : ft.nodes) {
       const ThermalMaterial& mat = m.thermal_materials[m.node_material[node]];
       const double Hb = mat.enthalpy(Tb);
-      boundary += m.capacity[node] * (Hb - H[node]);
+      if (owned[node]) boundary += m.capacity[node] * (Hb - H[node]);
       H[node] = Hb;
       T[node] = mat.temperature_of_enthalpy(Hb);
     }

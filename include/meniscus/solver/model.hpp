@@ -120,6 +120,7 @@ struct Model {
   // Mechanics (always 3 components per node; z unused in 2D).
   std::vector<double> u, v, a, f;  ///< m, m/s (at n−½ / n+½), m/s², N
   std::vector<double> mass;        ///< scaled lumped mass per node, kg
+  std::vector<double> inverse_mass;  ///< 1/mass, refreshed whenever mass changes
   std::vector<double> mass_physical;
   std::vector<double> mass_previous;  ///< scratch of the mass-scaling pass (momentum conservation)
   std::vector<std::uint8_t> dof_constrained;  ///< per dof: 1 when a kinematic BC controls it
@@ -129,6 +130,7 @@ struct Model {
   std::vector<double> T;            ///< °C
   std::vector<double> H;            ///< J/kg
   std::vector<double> capacity;     ///< Σ ρ ∫N_a dV, kg (never mass-scaled)
+  std::vector<double> inverse_capacity;  ///< 1/capacity (multiplied in the hot loop)
   std::vector<double> heat;         ///< heat flow into the node, W
   std::vector<std::int32_t> node_material;  ///< thermal material index per node
   std::vector<std::uint8_t> temperature_fixed;
@@ -145,5 +147,8 @@ struct Model {
 
 /// Builds the model. The deck must already be validated against the mesh.
 Model build_model(const Deck& deck, const Mesh& mesh);
+
+/// Recomputes inverse_mass and inverse_capacity after masses or capacities changed.
+void refresh_inverses(Model& model);
 
 }  // namespace meniscus
