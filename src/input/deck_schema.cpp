@@ -132,14 +132,60 @@ constexpr KeyDescriptor schema[] = {
    "`[[mechanical_bc]]`: a mechanical boundary condition. Surfaces without one are traction free."},
   {"mechanical_bc[].group", K::string, N::required, "", "", any, "",
    "Any node set (fixed, displacement, velocity, tie) or a facet set (pressure)."},
-  {"mechanical_bc[].type", K::choice, N::required, "", "", any, "fixed|displacement|velocity|tie|pressure",
+  {"mechanical_bc[].type", K::choice, N::required, "", "", any, "fixed|displacement|velocity|tie|pressure|ferrostatic",
    "`fixed`: zero displacement. `displacement`, `velocity`: prescribed vs time. `tie`: the nodes share one "
-   "displacement (generalized plane strain by coupling, as in the paper). `pressure`: normal load."},
+   "displacement (generalized plane strain by coupling, as in the paper). `pressure`: normal load. "
+   "`ferrostatic`: a pressure p = ρ_l g (V_c t + meniscus_depth) built from the keys below."},
   {"mechanical_bc[].components", K::choice_list, N::conditional, "", "", any, "x|y|z",
    "Constrained components; required except for pressure (a symmetry plane is `fixed` on its normal)."},
   {"mechanical_bc[].value", K::time_table, N::conditional, "", "m, m/s or Pa", any, "",
    "Displacement, velocity or pressure (positive pushes inwards) vs time in s. Required for those types, "
    "refused for fixed and tie."},
+  {"mechanical_bc[].casting_speed", K::real, N::conditional, "", "m/s", positive, "",
+   "ferrostatic: casting speed V_c (the slice is V_c t below the meniscus). Required for ferrostatic."},
+  {"mechanical_bc[].liquid_density", K::real, N::conditional, "", "kg/m³", positive, "",
+   "ferrostatic: density ρ_l of the liquid steel. Required for ferrostatic."},
+  {"mechanical_bc[].meniscus_depth", K::real, N::optional, "0.0", "m", any, "",
+   "ferrostatic: depth of the slice below the meniscus at t = 0."},
+  {"mechanical_bc[].gravity", K::real, N::optional, "9.81", "m/s²", positive, "",
+   "ferrostatic: gravitational acceleration g."},
+
+  // ------------------------------------------------------------------ mold contact
+  {"contact", K::section_array, N::optional, "", "", any, "",
+   "`[[contact]]`: a rigid mold wall (2D polyline; in 3D a profile extruded along z) against a strand surface: "
+   "one-sided penalty contact, Coulomb friction and the gap heat transfer of paper eq. 28."},
+  {"contact[].group", K::string, N::required, "", "", any, "",
+   "Facet set of the strand surface that may touch the mold."},
+  {"contact[].mold", K::point_list, N::required, "", "m", any, "",
+   "Mold polyline at t = 0, `[[x, y], ...]`; the strand lies on the side of the mesh centroid."},
+  {"contact[].velocity_x", K::time_table, N::optional, "0.0", "m/s", any, "",
+   "Rigid translation velocity of the mold, x component, vs time (the mold moves by velocity, not displacement)."},
+  {"contact[].velocity_y", K::time_table, N::optional, "0.0", "m/s", any, "",
+   "Rigid translation velocity of the mold, y component, vs time."},
+  {"contact[].taper", K::real, N::optional, "0.0", "1/m", non_negative, "",
+   "Linear taper: fraction of the mold width lost per metre below the meniscus; the mold shrinks towards "
+   "`taper_center` as 1 − taper · casting_speed · t."},
+  {"contact[].casting_speed", K::real, N::optional, "0.0", "m/s", non_negative, "",
+   "Casting speed V_c that turns the taper into a rate."},
+  {"contact[].taper_center", K::point, N::optional, "[0.0, 0.0]", "m", any, "",
+   "Centre of the taper shrink (the strand axis)."},
+  {"contact[].friction", K::real, N::optional, "0.1", "", non_negative, "",
+   "Coulomb friction coefficient μ (the paper's 0.1)."},
+  {"contact[].penalty_scale", K::real, N::optional, "1.0", "", positive, "",
+   "Penalty stiffness k = scale · (λ+2μ) A / h of the adjacent cell; it enters mass scaling and the stable step."},
+  {"contact[].mold_temperature", K::time_table, N::optional, "150.0", "°C", any, "",
+   "Mold hot-face temperature vs time (the paper's constant 150 °C)."},
+  {"contact[].critical_gap", K::real, N::optional, "1.0e-4", "m", positive, "",
+   "d0 of eq. 28: gaps below it conduct like d0 (the paper's 0.1 mm)."},
+  {"contact[].gas_conductivity", K::temperature_table, N::optional, "", "W/(m K)", positive, "",
+   "Conductivity of the gap gas vs the mean of strand and mold temperatures. Default: air at 1 atm "
+   "(Incropera Table A.4)."},
+  {"contact[].contact_resistance", K::real, N::optional, "0.0", "m² K/W", non_negative, "",
+   "R_c of eq. 28."},
+  {"contact[].strand_emissivity", K::real, N::optional, "0.8", "", Range{0.0, 1.0, true, false}, "",
+   "Emissivity of the strand surface (radiation across the gap)."},
+  {"contact[].mold_emissivity", K::real, N::optional, "0.5", "", Range{0.0, 1.0, true, false}, "",
+   "Emissivity of the mold hot face."},
 
   // ------------------------------------------------------------------ time control
   {"time", K::section, N::required, "", "", any, "", "Time control of the explicit integration."},
@@ -171,9 +217,10 @@ constexpr KeyDescriptor schema[] = {
    "Output times, strictly increasing and not past time.end; the step is shortened to land on them."},
   {"output.fields", K::choice_list, N::optional,
    "[\"temperature\", \"displacement\", \"stress\", \"equivalent_plastic_strain\", \"liquid_fraction\"]", "", any,
-   "temperature|displacement|velocity|stress|strain|equivalent_plastic_strain|liquid_fraction|active_law|"
-   "mass_ratio",
-   "Fields written to HDF5."},
+   "temperature|displacement|velocity|stress|equivalent_plastic_strain|liquid_fraction|active_law|"
+   "mass_scaling|gap|contact_pressure",
+   "Fields written to HDF5. `gap` (m) and `contact_pressure` (Pa) are nodal, from the [[contact]] surfaces "
+   "(0 away from them)."},
   {"output.probe", K::section_array, N::optional, "", "", any, "",
    "`[[output.probe]]`: values sampled along a line at every output."},
   {"output.probe[].name", K::string, N::required, "", "", any, "", "Unique name (the CSV file name)."},
@@ -224,6 +271,7 @@ std::string type_text(const KeyDescriptor& k) {
     case K::point: return "[x, y(, z)]";
     case K::temperature_table: return "number or {T, value}";
     case K::time_table: return "number or {t, value}";
+    case K::point_list: return "array of [x, y]";
   }
   return "";
 }

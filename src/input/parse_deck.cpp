@@ -181,6 +181,45 @@ ThermalBc read_thermal_bc(const TomlReader& r, const Section& s) {
   return bc;
 }
 
+/// Ferrostatic pressure (paper §4): p = ρ_l g z(t), z = V_c t + meniscus_depth, as a `pressure` load. The table
+/// is linear in t, so two points far apart represent it exactly within the run.
+MechanicalBc read_ferrostatic(const TomlReader& r, const Section& s, MechanicalBc bc) {
+  r.refuse(s, "components", "does not apply to type = \"ferrostatic\" (it acts along the facet normal)");
+  r.refuse(s, "value", "does not apply to type = \"ferrostatic\" (the pressure follows from casting_speed, "
+           "liquid_density and meniscus_depth)");
+  for (const char* k : {"casting_speed", "liquid_density"})
+    if (!r.has(s, k)) r.fail_missing(s, k, "type = \"ferrostatic\"");
+  const double vc = r.real(s, "casting_speed"), rho = r.real(s, "liquid_density");
+  const double z0 = r.real(s, "meniscus_depth"), g = r.real(s, "gravity");
+  const double t_far = 1.0e6;  // s
+  bc.kind = MechanicalBcKind::pressure;
+  bc.value = Table1D({0.0, t_far}, {rho * g * z0, rho * g * (z0 + vc * t_far)});
+  return bc;
+}
+
+ContactConfig read_contact(const TomlReader& r, const Section& s) {
+  ContactConfig c;
+  c.group = r.string(s, "group");
+  c.where = r.ref(r.node(s, "group"), s.child("group"));
+  c.mold = r.point_list(s, "mold");
+  c.velocity_x = r.table(s, "velocity_x");
+  c.velocity_y = r.table(s, "velocity_y");
+  c.taper = r.real(s, "taper");
+  c.casting_speed = r.real(s, "casting_speed");
+  if (c.taper > 0.0 && !(c.casting_speed > 0.0))
+    r.fail_missing(s, "casting_speed", "a taper needs the casting speed to become a rate");
+  c.taper_center = r.point(s, "taper_center");
+  c.friction = r.real(s, "friction");
+  c.penalty_scale = r.real(s, "penalty_scale");
+  c.mold_temperature = r.table(s, "mold_temperature");
+  c.critical_gap = r.real(s, "critical_gap");
+  if (auto t = r.optional_table(s, "gas_conductivity")) c.gas_conductivity = *t;
+  c.contact_resistance = r.real(s, "contact_resistance");
+  c.strand_emissivity = r.real(s, "strand_emissivity");
+  c.mold_emissivity = r.real(s, "mold_emissivity");
+  return c;
+}
+
 MechanicalBc read_mechanical_bc(const TomlReader& r, const Section& s) {
   MechanicalBc bc;
   bc.group = r.string(s, "group");
@@ -191,6 +230,9 @@ MechanicalBc read_mechanical_bc(const TomlReader& r, const Section& s) {
             : type == "velocity"     ? MechanicalBcKind::velocity
             : type == "tie"          ? MechanicalBcKind::tie
                                      : MechanicalBcKind::pressure;
+  if (type == "ferrostatic") return read_ferrostatic(r, s, std::move(bc));
+  for (const char* k : {"casting_speed", "liquid_density", "meniscus_depth", "gravity"})
+    r.refuse(s, k, "only applies to type = \"ferrostatic\"");
   if (bc.kind == MechanicalBcKind::pressure) {
     r.refuse(s, "components", "does not apply to type = \"pressure\" (it acts along the facet normal)");
   } else {
@@ -300,6 +342,7 @@ Deck parse_deck(const std::filesystem::path& file, const std::vector<std::string
   for (const Section& s : r.section_array(top, "thermal_bc")) deck.thermal_bcs.push_back(read_thermal_bc(r, s));
   for (const Section& s : r.section_array(top, "mechanical_bc"))
     deck.mechanical_bcs.push_back(read_mechanical_bc(r, s));
+  for (const Section& s : r.section_array(top, "contact")) deck.contacts.push_back(read_contact(r, s));
   deck.time = read_time(r, top);
   deck.output = read_output(r, top, deck.time.end_time);
 

@@ -314,6 +314,23 @@ std::array<double, 3> TomlReader::point(const Section& s, std::string_view key) 
   return {v[0], v[1], v.size() == 3 ? v[2] : 0.0};
 }
 
+std::vector<std::array<double, 3>> TomlReader::point_list(const Section& s, std::string_view key) const {
+  const toml::node* n = value_or_default(s, key);
+  if (!n) fail_missing(s, key);
+  const std::string k = s.child(key);
+  const toml::array* a = n->as_array();
+  if (!a || a->size() < 2) fail(n, k, "expected an array of at least two points [[x, y], [x, y], ...]");
+  std::vector<std::array<double, 3>> out;
+  for (std::size_t i = 0; i < a->size(); ++i) {
+    const std::string ki = fmt::format("{}[{}]", k, i);
+    const std::vector<double> v = as_numbers((*a)[i], ki, descriptor(s, key).range);
+    if (v.size() != 2 && v.size() != 3)
+      fail(&(*a)[i], ki, fmt::format("expected [x, y] or [x, y, z], got {} numbers", v.size()));
+    out.push_back({v[0], v[1], v.size() == 3 ? v[2] : 0.0});
+  }
+  return out;
+}
+
 Table1D TomlReader::table(const Section& s, std::string_view key) const {
   const toml::node* n = value_or_default(s, key);
   if (!n) fail_missing(s, key);

@@ -69,6 +69,7 @@ class TomlReader {
   std::vector<std::string> choice_list(const Section& s, std::string_view key) const;
   std::vector<double> real_list(const Section& s, std::string_view key) const;
   std::array<double, 3> point(const Section& s, std::string_view key) const;
+  std::vector<std::array<double, 3>> point_list(const Section& s, std::string_view key) const;
   Table1D table(const Section& s, std::string_view key) const;
 
   // Absent → nullopt (no default, no error).

@@ -95,6 +95,7 @@ void validate_deck_against_mesh(const Deck& deck, const Mesh& mesh) {
     if (bc.components[2] && mesh.dim() == 2)
       fail(sibling(bc.where, "components"), "component z on a 2D mesh (only x and y exist)");
   }
+  for (const auto& c : deck.contacts) require_facets(mesh, c.where, c.group, "a mold contact");
 }
 
 }  // namespace meniscus

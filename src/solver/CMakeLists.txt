@@ -10,5 +10,5 @@ add_library(meniscus_solver STATIC
   ../mechanics/internal_force.cpp
   ../mechanics/mass_scaling.cpp)
 target_include_directories(meniscus_solver PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(meniscus_solver PUBLIC meniscus_element meniscus_material meniscus_io meniscus_mesh meniscus_input meniscus_parallel
+target_link_libraries(meniscus_solver PUBLIC meniscus_contact meniscus_element meniscus_material meniscus_io meniscus_mesh meniscus_input meniscus_parallel
                       meniscus_core PRIVATE meniscus_warnings)

@@ -49,7 +49,8 @@ bool wants(const OutputConfig& out, std::string_view name) {
 
 /// The fields of one output, owned here so that the views stay valid while written.
 struct OutputFields {
-  std::vector<double> temperature, displacement, stress, eqps, liquid_fraction, active_law, velocity, mass_scaling;
+  std::vector<double> temperature, displacement, stress, eqps, liquid_fraction, active_law, velocity, mass_scaling, gap,
+      contact_pressure;
   std::vector<FieldView> nodes, cells;
 
   /// Gathers every field to rank 0 in global numbering (other ranks keep empty fields: rank 0 writes).
@@ -87,6 +88,22 @@ struct OutputFields {
       liquid_fraction = sim.gather_cell_field(sim.cell_liquid_fraction(), 1);
       cells.push_back({"liquid_fraction", 1, liquid_fraction});
     }
+    if (wants(out, "gap") || wants(out, "contact_pressure")) {
+      std::vector<double> g(m.num_nodes, 0.0), p(m.num_nodes, 0.0);
+      for (const MoldContact& c : sim.contacts())
+        for (std::size_t k = 0; k < c.nodes().size(); ++k) {
+          g[c.nodes()[k]] = c.gap()[k];
+          p[c.nodes()[k]] = c.pressure()[k];
+        }
+      if (wants(out, "gap")) {
+        gap = sim.gather_node_field(g, 1);
+        nodes.push_back({"gap", 1, gap});
+      }
+      if (wants(out, "contact_pressure")) {
+        contact_pressure = sim.gather_node_field(p, 1);
+        nodes.push_back({"contact_pressure", 1, contact_pressure});
+      }
+    }
     if (wants(out, "mass_scaling")) {
       std::vector<double> ms(m.num_cells, 1.0);
       for (const Block& b : m.blocks)
@@ -122,6 +139,7 @@ RunSummary Simulation::run(const RunOptions& opt) {
   initialize();
   if (!opt.restart_dir.empty()) {
     read_checkpoint(opt.restart_dir / "checkpoint.bin");
+    for (MoldContact& c : contacts_) c.restart_at(time_);
     if (opt.stop_time > 0.0 && opt.stop_time <= time_)
       throw InputError("--stop-time " + std::to_string(opt.stop_time) + " s is not after the checkpoint time " +
                        std::to_string(time_) + " s of " + opt.restart_dir.string());

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "meniscus/core/error.hpp"
+#include "meniscus/contact/mold_contact.hpp"
 #include "meniscus/mechanics/mass_scaling.hpp"
 #include "meniscus/parallel/distribution.hpp"
 #include "meniscus/thermal/heat_conduction.hpp"
@@ -73,6 +74,7 @@ void Simulation::initialize() {
   sums_ = MechanicsSums{};
   compute_internal_forces(m, 0.0, deck_.time.bulk_viscosity, sums_);
   commit_material_states(m);
+  contacts_ = make_mold_contacts(deck_, local_mesh_, m);  // penalty stiffness from the cells' moduli
   const TimeControl& tc = deck_.time;
   // The limit of a model whose cells all start liquid (skipped) is infinite at t = 0, yet the first step
   // solidifies the chilled cells. Evaluate every cell once as if active: that limit caps natural steps until
@@ -102,6 +104,7 @@ void Simulation::initialize() {
     commit_material_states(m);
   }
   add_external_loads(0.0);
+  for (MoldContact& c : contacts_) c.add_forces(m, 0.0, 0.0, m.f);
   dist_.halo.sum(m.f, 3);
   reduce_step_sums(0.0, owned_enthalpy(), 0.0);
   reduce_limits();
@@ -233,6 +236,7 @@ void Simulation::advance_temperatures(double dt) {
   for (int k = 0; k < nsub; ++k) {
     const double t0 = time_ + k * h;
     compute_heat_flow(m, t0);
+    for (const MoldContact& c : contacts_) c.add_heat(m, t0, m.heat);  // gap conductance, eq. 28
     dist_.halo.sum(m.heat, 1);
     boundary_heat_step_ += advance_enthalpy(m, h, k + 1 == nsub ? time_ + dt : t0 + h);
   }
@@ -321,6 +325,13 @@ void Simulation::reduce_step_sums(double ke_local, double enthalpy_local, double
 void Simulation::reduce_limits() {
   // The one MIN reduction of a step: the mechanical and thermal limits.
   mech_local_ = sums_.stable;
+  // Penalty springs: without mass scaling their limit combines with the cells' (Δt⁻² add); with mass scaling
+  // the penalty masses already keep them stable at the target.
+  if (deck_.time.target_dt <= 0.0)
+    for (const MoldContact& c : contacts_) {
+      const double dc = c.stable_step(model_);
+      if (dc < 1e299) mech_local_.dt = 1.0 / std::sqrt(1.0 / (mech_local_.dt * mech_local_.dt) + 1.0 / (dc * dc));
+    }
   thermal_local_ = thermal_stable_step(model_);
   double lim[2] = {mech_local_.dt, thermal_local_.dt};
   comm_.min(lim);
@@ -334,6 +345,7 @@ void Simulation::rescale_masses() {
   Model& m = model_;
   const TimeControl& tc = deck_.time;
   compute_scaled_masses(m, tc.target_dt, tc.safety_factor, tc.bulk_viscosity);
+  for (MoldContact& c : contacts_) c.add_penalty_masses(m, tc.target_dt, tc.safety_factor);
   dist_.halo.sum(m.mass, 1);  // shared nodes: the sum over every rank's cells, before momentum is conserved
   refresh_inverses(m);
   // Tie velocities before the change (one per tie; 0 where this rank has none of its nodes).
@@ -429,6 +441,7 @@ void Simulation::step(double t_land) {
   sums_ = MechanicsSums{};
   compute_internal_forces(m, dt, tc.bulk_viscosity, sums_);
   add_external_loads(time_ + dt);
+  for (MoldContact& c : contacts_) c.add_forces(m, time_ + dt, dt, m.f);
   dist_.halo.sum(m.f, 3);
   reduce_step_sums(ke_local, owned_enthalpy(), boundary_heat_step_);
   if (any_failed_) {

@@ -30,6 +30,7 @@ enum class KeyType {
   point,              ///< [x, y] or [x, y, z] in metres (z = 0 when omitted)
   temperature_table,  ///< a number (a constant) or { T = [°C...], value = [...] }, T strictly increasing
   time_table,         ///< a number (a constant) or { t = [s...], value = [...] }, t strictly increasing
+  point_list,         ///< an array of at least two points [[x, y], ...] in metres (a polyline)
 };
 
 enum class Need {

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "meniscus/contact/mold_contact.hpp"
 #include "meniscus/input/deck.hpp"
 #include "meniscus/mechanics/internal_force.hpp"
 #include "meniscus/mesh/mesh.hpp"
@@ -71,6 +72,7 @@ class Simulation {
 
   const Model& model() const { return model_; }
   const Distribution& distribution() const { return dist_; }
+  const std::vector<MoldContact>& contacts() const { return contacts_; }
   Model& model() { return model_; }
   double time() const { return time_; }
   long steps() const { return steps_; }
@@ -125,6 +127,7 @@ class Simulation {
   Distribution dist_;
   Mesh local_mesh_;   ///< this rank's cells and their nodes
   Model model_;       ///< built on local_mesh_
+  std::vector<MoldContact> contacts_;  ///< one per [[contact]]
   double time_ = 0.0, dt_prev_ = 0.0, dt_nominal_ = 0.0;  ///< dt_nominal_: the step before landing cuts
   long steps_ = 0, steps_since_scaling_ = 0, thermal_substeps_ = 0;
   double enthalpy0_ = 0.0;

@@ -1,0 +1,90 @@
+// SPDX-License-Identifier: MIT
+// Node-to-surface penalty contact of the strand's outer boundary with a rigid mold, Coulomb friction, and the
+// gap-dependent heat flow across the interface (issue 5; paper §4, eq. 28).
+//
+// Normal (one-sided penalty): f_a = k_a max(0, −g_a) n_a, with the penalty stiffness chosen from the adjacent cell
+//   k_a = s_pen Σ_f (λ+2μ)_c A_{a,f} / h_c,   h_c = V_c / A_f  (the cell's depth behind facet f)
+// i.e. the spring of the surface cell itself: a penetration of order (p / (λ+2μ)) h_c under a pressure p.
+// Tangential (Coulomb, return mapping on an elastic-slip spring of the same stiffness):
+//   f_t* = f_t^n − k_a Δt v_rel,t ;  f_t = f_t*  if |f_t*| ≤ μ f_n, else μ f_n f_t*/|f_t*|  (slip: W_fric += μ f_n |Δs|)
+// Heat: Q_a = h_g(d_a, T_a, T_m) (T_m − T_a) A_a with d_a = max(g_a, 0) from the last mechanical update.
+// Stability: a spring k on a node of mass m needs Δt ≤ 2/√(k/m); the penalty masses m_a = k_a (Δt/(2f))² added
+// to the element-scaled masses keep ω Δt ≤ 2f, since (K_e + k)/(m_e + m_c) ≤ max(K_e/m_e, k/m_c).
+#pragma once
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "meniscus/contact/gap_conductance.hpp"
+#include "meniscus/contact/mold_surface.hpp"
+#include "meniscus/input/deck.hpp"
+#include "meniscus/mesh/mesh.hpp"
+#include "meniscus/solver/model.hpp"
+
+namespace meniscus {
+
+struct ContactSums {
+  std::array<double, 3> normal_force{};  ///< Σ contact force on the strand (normal part), N (N/m in 2D)
+  std::array<double, 3> friction_force{};
+  double friction_work = 0.0;   ///< accumulated frictional dissipation, J
+  double penalty_energy = 0.0;  ///< ½ Σ k g² of the penetrating nodes, J
+  double max_penetration = 0.0; ///< m
+  int nodes_in_contact = 0;
+};
+
+class MoldContact {
+ public:
+  MoldContact(const ContactConfig& config, const Mesh& mesh, const Model& model);
+
+  /// Penalty normal force and Coulomb friction at time t (u at t, v at t − dt/2) added into f [node*3+d]. Moves
+  /// the mold from its last time to t first. Updates the per-node gap used by add_heat.
+  void add_forces(const Model& model, double t, double dt, std::vector<double>& f);
+  /// Q_a = h_g (T_m(t) − T_a) A_a added into heat [node], W. Uses the gaps of the last add_forces. Returns Σ Q_a.
+  double add_heat(const Model& model, double t, std::vector<double>& heat) const;
+
+  /// Recomputes k_a from the blocks' current tangent moduli (keeps the old value where a cell gives none).
+  void update_stiffness(const Model& model);
+  /// Adds the penalty masses k_a (Δt/(2f))² to model.mass (this rank's partial sums, like the cell masses). Call
+  /// right after compute_scaled_masses(), before the halo sum and conserve_momentum(); it calls update_stiffness.
+  void add_penalty_masses(Model& model, double target_dt, double safety_factor);
+  /// Contact-only limit min_a 2√(m_a/k_a), s (no safety factor). Without mass scaling combine it with the
+  /// element limit as (Δt_e⁻² + Δt_c⁻²)^(−½).
+  double stable_step(const Model& model) const;
+
+  /// After a restart at time t: the mold moves to its position at t, the tangential (stick) forces start from zero.
+  void restart_at(double t);
+
+  const std::vector<std::int32_t>& nodes() const { return nodes_; }
+  const std::vector<double>& gap() const { return gap_; }            ///< m per contact node (> 0 open)
+  const std::vector<double>& pressure() const { return pressure_; }  ///< Pa per contact node
+  const std::vector<double>& area() const { return area_; }          ///< ∫N dA per contact node, m² (m in 2D)
+  const std::vector<double>& stiffness() const { return stiffness_; }  ///< N/m per contact node
+  const ContactSums& sums() const { return sums_; }
+  const MoldSurface& mold() const { return mold_; }
+  const GapConductance& conductance() const { return conductance_; }
+  double mold_temperature(double t) const { return mold_temperature_(t); }
+
+ private:
+  MoldSurface mold_;
+  GapConductance conductance_;
+  Table1D mold_temperature_;
+  double friction_ = 0.1, penalty_scale_ = 1.0;
+  int dim_ = 2;
+  std::vector<std::int32_t> nodes_;   ///< unique strand-surface nodes
+  std::vector<double> area_;          ///< ∫ N_a dA
+  struct Facet {
+    int node_slot;  ///< index into nodes_
+    int block, cell;
+    double area_over_depth;  ///< A_{a,f} / h_c: m in 3D, dimensionless in 2D (per unit thickness)
+  };
+  std::vector<Facet> facet_terms_;
+  std::vector<double> stiffness_;     ///< k_a, N/m
+  std::vector<double> gap_, pressure_;
+  std::vector<double> friction_force_;  ///< f_t per node, 3 components
+  ContactSums sums_;
+};
+
+/// One MoldContact per [[contact]] of the deck.
+std::vector<MoldContact> make_mold_contacts(const Deck& deck, const Mesh& mesh, const Model& model);
+
+}  // namespace meniscus

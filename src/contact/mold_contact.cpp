@@ -1,0 +1,188 @@
+// SPDX-License-Identifier: MIT
+#include "meniscus/contact/mold_contact.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "meniscus/core/error.hpp"
+
+namespace meniscus {
+namespace {
+
+/// Block index and local cell of a global cell index.
+std::pair<int, int> locate_cell(const Model& m, int global) {
+  for (std::size_t b = 0; b < m.blocks.size(); ++b) {
+    const Block& blk = m.blocks[b];
+    if (global >= blk.first_cell && global < blk.first_cell + blk.num_cells())
+      return {static_cast<int>(b), global - blk.first_cell};
+  }
+  return {-1, -1};
+}
+
+/// Area of a facet in the reference configuration: length (2D, per unit thickness) or quad area (3D).
+double facet_area(const Mesh& mesh, const std::int32_t* fn) {
+  auto X = [&](int node, int d) { return mesh.coordinates[static_cast<std::size_t>(node) * 3 + d]; };
+  if (mesh.dim() == 2) return std::hypot(X(fn[1], 0) - X(fn[0], 0), X(fn[1], 1) - X(fn[0], 1));
+  // Half the cross product of the diagonals: exact for a planar quad.
+  double p[3], q[3];
+  for (int d = 0; d < 3; ++d) p[d] = X(fn[2], d) - X(fn[0], d), q[d] = X(fn[3], d) - X(fn[1], d);
+  const double c[3] = {p[1] * q[2] - p[2] * q[1], p[2] * q[0] - p[0] * q[2], p[0] * q[1] - p[1] * q[0]};
+  return 0.5 * std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
+}
+
+}  // namespace
+
+MoldContact::MoldContact(const ContactConfig& c, const Mesh& mesh, const Model& model)
+    : mold_temperature_(c.mold_temperature), friction_(c.friction), penalty_scale_(c.penalty_scale),
+      dim_(mesh.dim()) {
+  const FacetSet* fs = mesh.find_facet_set(c.group);
+  if (!fs) throw InputError(c.where.str() + ": no facet set '" + c.group + "' in the mesh for the contact");
+  if (c.mold.size() < 2)
+    throw InputError(c.where.str() + ": the mold polyline needs at least two points (contact.mold)");
+  conductance_.critical_gap = c.critical_gap;
+  conductance_.gas_conductivity = c.gas_conductivity.empty() ? air_conductivity_table() : c.gas_conductivity;
+  conductance_.contact_resistance = c.contact_resistance;
+  conductance_.strand_emissivity = c.strand_emissivity;
+  conductance_.mold_emissivity = c.mold_emissivity;
+
+  // The strand side of the mold: the centroid of the mesh nodes lies inside the mold cavity.
+  std::array<double, 2> centroid{};
+  for (int i = 0; i < model.num_nodes; ++i)
+    for (int d = 0; d < 2; ++d) centroid[d] += model.x[static_cast<std::size_t>(i) * 3 + d] / model.num_nodes;
+  std::vector<std::array<double, 2>> vertices;
+  for (const auto& p : c.mold) vertices.push_back({p[0], p[1]});
+  mold_ = MoldSurface(std::move(vertices), c.velocity_x, c.velocity_y, c.taper, c.casting_speed,
+                      {c.taper_center[0], c.taper_center[1]}, centroid);
+
+  const int nf = nodes_per_facet(mesh.kind);
+  std::map<std::int32_t, int> slot;
+  for (std::size_t f = 0; f * nf < fs->facets_to_nodes.size(); ++f) {
+    const std::int32_t* fn = &fs->facets_to_nodes[f * nf];
+    const double A = facet_area(mesh, fn);
+    const auto [b, cell] = locate_cell(model, fs->facets_to_cells[f]);
+    if (b < 0) throw InputError(c.where.str() + ": facet of '" + c.group + "' bounds no cell of the model");
+    const double depth = model.blocks[b].geometry.volume[cell] / A;
+    for (int a = 0; a < nf; ++a) {
+      auto [it, fresh] = slot.try_emplace(fn[a], static_cast<int>(nodes_.size()));
+      if (fresh) {
+        nodes_.push_back(fn[a]);
+        area_.push_back(0.0);
+      }
+      area_[it->second] += A / nf;
+      facet_terms_.push_back({it->second, b, cell, A / nf / depth});
+    }
+  }
+  const std::size_t n = nodes_.size();
+  stiffness_.assign(n, 0.0);
+  gap_.assign(n, 1e300);
+  pressure_.assign(n, 0.0);
+  friction_force_.assign(n * 3, 0.0);
+  mold_.set_time(0.0);
+  update_stiffness(model);
+  // Initial gaps, so that add_heat before the first add_forces sees the real interface.
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t k = static_cast<std::size_t>(nodes_[i]) * 3;
+    gap_[i] = mold_.closest(model.x[k] + model.u[k], model.x[k + 1] + model.u[k + 1]).gap;
+  }
+}
+
+void MoldContact::update_stiffness(const Model& m) {
+  std::vector<double> k(nodes_.size(), 0.0);
+  for (const Facet& t : facet_terms_) {
+    const Block& b = m.blocks[t.block];
+    if (b.lame_lambda.empty()) continue;
+    k[t.node_slot] += penalty_scale_ * (b.lame_lambda[t.cell] + 2.0 * b.lame_mu[t.cell]) * t.area_over_depth;
+  }
+  for (std::size_t i = 0; i < k.size(); ++i)
+    if (k[i] > 0.0) stiffness_[i] = k[i];
+}
+
+void MoldContact::add_penalty_masses(Model& m, double target_dt, double f) {
+  update_stiffness(m);
+  const double s = target_dt / (2.0 * f);
+  for (std::size_t i = 0; i < nodes_.size(); ++i) {
+    m.mass[nodes_[i]] += stiffness_[i] * s * s;
+  }
+}
+
+void MoldContact::restart_at(double t) {
+  mold_.set_time(t);
+  std::fill(friction_force_.begin(), friction_force_.end(), 0.0);
+}
+
+double MoldContact::stable_step(const Model& m) const {
+  double dt = 1e300;
+  for (std::size_t i = 0; i < nodes_.size(); ++i)
+    if (stiffness_[i] > 0.0) dt = std::min(dt, 2.0 * std::sqrt(m.mass[nodes_[i]] / stiffness_[i]));
+  return dt;
+}
+
+void MoldContact::add_forces(const Model& m, double t, double dt, std::vector<double>& f) {
+  if (t > mold_.time()) mold_.advance(mold_.time(), t - mold_.time());
+  ContactSums s;
+  s.friction_work = sums_.friction_work;
+  for (std::size_t i = 0; i < nodes_.size(); ++i) {
+    const std::size_t k = static_cast<std::size_t>(nodes_[i]) * 3;
+    const MoldPoint p = mold_.closest(m.x[k] + m.u[k], m.x[k + 1] + m.u[k + 1]);
+    gap_[i] = p.gap;
+    double* ft = &friction_force_[i * 3];
+    if (p.gap >= 0.0) {
+      pressure_[i] = 0.0;
+      ft[0] = ft[1] = ft[2] = 0.0;
+      continue;
+    }
+    const double kp = stiffness_[i];
+    const double fn = -kp * p.gap;
+    const double n[3] = {p.normal[0], p.normal[1], 0.0};
+    // Relative tangential velocity of the node over the mold (v at n+½).
+    double vr[3] = {m.v[k] - p.velocity[0], m.v[k + 1] - p.velocity[1], dim_ == 3 ? m.v[k + 2] : 0.0};
+    const double vn = vr[0] * n[0] + vr[1] * n[1];
+    for (int d = 0; d < 3; ++d) vr[d] -= vn * n[d];
+    // Old tangential force rotated into the current tangent plane, then the elastic-slip predictor.
+    const double ftn = ft[0] * n[0] + ft[1] * n[1];
+    double trial[3];
+    for (int d = 0; d < 3; ++d) trial[d] = ft[d] - ftn * n[d] - kp * dt * vr[d];
+    const double mag = std::sqrt(trial[0] * trial[0] + trial[1] * trial[1] + trial[2] * trial[2]);
+    const double limit = friction_ * fn;
+    if (mag > limit) {
+      const double r = limit / mag;
+      for (int d = 0; d < 3; ++d) trial[d] *= r;
+      const double vt = std::sqrt(vr[0] * vr[0] + vr[1] * vr[1] + vr[2] * vr[2]);
+      s.friction_work += limit * vt * dt;
+    }
+    for (int d = 0; d < 3; ++d) {
+      ft[d] = trial[d];
+      f[k + d] += fn * n[d] + trial[d];
+      s.normal_force[d] += fn * n[d];
+      s.friction_force[d] += trial[d];
+    }
+    pressure_[i] = fn / area_[i];
+    s.penalty_energy += 0.5 * kp * p.gap * p.gap;
+    s.max_penetration = std::max(s.max_penetration, -p.gap);
+    ++s.nodes_in_contact;
+  }
+  sums_ = s;
+}
+
+double MoldContact::add_heat(const Model& m, double t, std::vector<double>& heat) const {
+  const double tm = mold_temperature_(t);
+  double total = 0.0;
+  for (std::size_t i = 0; i < nodes_.size(); ++i) {
+    const int node = nodes_[i];
+    const double ts = m.T[node];
+    const double q = conductance_(gap_[i], ts, tm) * (tm - ts) * area_[i];
+    heat[node] += q;
+    total += q;
+  }
+  return total;
+}
+
+std::vector<MoldContact> make_mold_contacts(const Deck& deck, const Mesh& mesh, const Model& model) {
+  std::vector<MoldContact> out;
+  out.reserve(deck.contacts.size());
+  for (const ContactConfig& c : deck.contacts) out.emplace_back(c, mesh, model);
+  return out;
+}
+
+}  // namespace meniscus
