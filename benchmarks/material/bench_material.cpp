@@ -3,7 +3,8 @@
 //
 // A block of 4096 points in quasi-steady creep (prepared by driving each along a uniaxial history at its own
 // temperature) is updated once more per benchmark iteration, cycling through the points, so table lookups and the
-// local Newton see realistic, varied inputs. The mold step: dt = 1e-4 s (explicit with mass scaling) and
+// local Newton see realistic, varied inputs; the last steps of the preparation are steps of dt, so the history is
+// that of a point the solver has been stepping. The mold step: dt = 1e-4 s (explicit with mass scaling) and
 // 1e-2 s (a large step), strain rate 1e-4 /s.
 #include <benchmark/benchmark.h>
 
@@ -27,7 +28,8 @@ struct Block {
   std::vector<PointInput> input;
 };
 
-/// Drives each point at temperature t_lo..t_hi to a strain in 0.2–1 % at 1e-4 /s, then prepares one more step.
+/// Drives each point at temperature t_lo..t_hi to a strain in 0.2–1 %, takes two steps of dt at 1e-4 /s, then
+/// prepares one more.
 template <class M>
 Block<M> make_block(const MaterialConfig& m, double t_lo, double t_hi, double dt) {
   Block<M> b{M::make_params(m), {}, {}};
@@ -44,8 +46,17 @@ Block<M> make_block(const MaterialConfig& m, double t_lo, double t_hi, double dt
       M::update(b.params, s, {e, t, strain / 20.0 / 1e-4}, next);
       s = next;
     }
-    b.old.push_back(s);
+    // then two steps of dt at 1e-4 /s while cooling at 50 K/s, as the solver's steps come: the history then
+    // looks like that of a point that has been stepping at dt (Steel's back-stress reference included)
     const double de = 1e-4 * dt;
+    const double cooling = 50.0 * dt;
+    for (int k = 1; k <= 2; ++k) {
+      e = {e[0] + de, e[1] - 0.5 * de, e[2] - 0.5 * de, 0, 0, 0};
+      typename M::State next{};
+      M::update(b.params, s, {e, t + (3 - k) * cooling, dt}, next);
+      s = next;
+    }
+    b.old.push_back(s);
     b.input.push_back({{e[0] + de, e[1] - 0.5 * de, e[2] - 0.5 * de, 0, 0, 0}, t, dt});
   }
   return b;

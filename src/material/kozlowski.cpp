@@ -12,8 +12,12 @@ namespace meniscus {
 
 CreepIncrement kozlowski_increment(const KozlowskiCoefficients& c, double trial_mpa, double eps_old,
                                    double stiffness_mpa, double dt) {
+  return kozlowski_increment(c, trial_mpa, eps_old, kozlowski_hardening(c, eps_old), stiffness_mpa, dt);
+}
+
+CreepIncrement kozlowski_increment(const KozlowskiCoefficients& c, double trial_mpa, double eps_old, double h_old,
+                                   double stiffness_mpa, double dt) {
   // (1) overstress at the trial state; none (or no time) means an elastic step
-  const double h_old = kozlowski_hardening(c, eps_old);
   const double x0 = trial_mpa - h_old;
   if (x0 == 0.0 || !(dt > 0.0)) return {0.0, 0, true};
   // (2) mirror so that the unknown a = sx Δε̃ is non-negative (the law is odd)

@@ -105,12 +105,27 @@ PointResponse Steel::update(const Params& p, const State& old, const PointInput&
   }
 
   // (5) signed trial stress and the scalar backward-Euler solve, in MPa
-  const double sign = determinant(trial.deviator) >= 0.0 ? 1.0 : -1.0;
-  const double signed_trial = sign * trial.equivalent;  // Pa
+  const double signed_trial = trial.determinant_sign * trial.equivalent;  // Pa
   CreepIncrement inc;
   if (law == ActiveLaw::kozlowski) {
-    inc = kozlowski_increment(kozlowski_coefficients_log_fc(t, p.kozlowski_log_fc), 1e-6 * signed_trial, old.equivalent_strain,
-                              1e-6 * three_mu, in.dt);
+    // the back stress h(ε̃_n) = sign(ε̃_n) f1 |ε̃_n|^f2 from the reference in the history (no exp/log per step)
+    const KozlowskiCoefficients c = kozlowski_coefficients_log_fc(t, p.kozlowski_log_fc);
+    const double eps = old.equivalent_strain;
+    double h_old = 0.0;
+    if (eps != 0.0) {
+      KozlowskiStrainPower ref{old.reference_inv_strain, old.reference_log_strain, old.reference_power,
+                               double(old.reference_f2)};
+      const float f2_stored = static_cast<float>(c.f2);
+      double power;
+      if (kozlowski_strain_power(c, Pow1p(c.f2), std::abs(eps), double(f2_stored), ref, power)) {
+        next.reference_f2 = f2_stored;
+        next.reference_inv_strain = ref.inv_abs_strain;
+        next.reference_log_strain = ref.log_abs_strain;
+        next.reference_power = ref.power;
+      }
+      h_old = std::copysign(c.f1 * power, eps);
+    }
+    inc = kozlowski_increment(c, 1e-6 * signed_trial, eps, h_old, 1e-6 * three_mu, in.dt);
   } else {
     inc = zhu_increment(zhu_coefficients(t, p.zhu_fdc), 1e-6 * signed_trial, old.equivalent_strain, 1e-6 * three_mu,
                         in.dt);

@@ -116,3 +116,30 @@ TEST(CreepIncrements, NoTimeOrNoOverstressIsElastic) {
   // a back stress larger than the trial stress flows backwards (load reversal)
   EXPECT_LT(kozlowski_increment(kc, 1.0, 0.05, 1e4, 1.0).increment, 0.0);
 }
+
+TEST(Kozlowski, CachedStrainPowerDoesNotDriftOverALongHistory) {
+  // The back stress' |ε|^f2 from a reference kept in the history (as Steel::State keeps it, f2_r as a float),
+  // along a mold-like history of 10⁶ steps: ε from 0.1 % to 2 % with small reversals, T from 1400 to 1000 °C. Every step is compared with the direct formula std::pow; the error must stay at round-off
+  // at the end as at the start (an accumulated logarithm would grow like the number of steps).
+  const double log_fc = std::log(kozlowski_fc(0.27));
+  KozlowskiStrainPower ref;  // value-initialised: no reference, the first step refreshes
+  const int steps = 1000000;
+  int refreshes = 0;
+  double worst_first_half = 0.0, worst = 0.0;
+  for (int k = 0; k < steps; ++k) {
+    const double s = double(k) / steps;
+    const double eps = 0.001 + 0.019 * s + 2e-4 * std::sin(40.0 * s);  // creeping, with small reversals
+    const double t = 1400.0 - 400.0 * s;
+    const KozlowskiCoefficients c = kozlowski_coefficients_log_fc(t, log_fc);
+    double power = 0.0;
+    if (kozlowski_strain_power(c, Pow1p(c.f2), eps, double(static_cast<float>(c.f2)), ref, power)) ++refreshes;
+    const double error = std::abs(power / std::pow(eps, c.f2) - 1.0);
+    worst = std::max(worst, error);
+    if (k < steps / 2) worst_first_half = std::max(worst_first_half, error);
+  }
+  std::printf("cached |ε|^f2 over %d steps: %d refreshes, worst relative error %.3g (first half %.3g)\n", steps,
+              refreshes, worst, worst_first_half);
+  EXPECT_LT(worst, 4e-15);
+  EXPECT_GT(refreshes, 10);           // the reference did move, with T and with ε
+  EXPECT_LT(refreshes, steps / 100);  // and the series did the work
+}

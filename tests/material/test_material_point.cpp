@@ -152,6 +152,34 @@ TEST(SteelPoint, OneAndThreeDimensionalUniaxialDriversAgreeToRoundOff) {
   }
 }
 
+TEST(SteelPoint, MoldStepHistoryWithTheCachedBackStressAgreesWithTheOneDimensionalDriver) {
+  // 2.5·10⁵ steps of 1e-4 s (the explicit solver's step) while cooling from 1400 °C at 16 K/s, with a reversal:
+  // the 3-D point takes the back stress from the reference in its State (kozlowski.hpp) for hundreds of steps
+  // at a time; the 1-D driver evaluates the direct formula every step. Any drift of the cache would show here.
+  const Steel::Params p = Steel::make_params(paper_steel());
+  PointHistory h;
+  h.target_strains = {0.0015, 0.0005};
+  h.strain_rate = 1e-4;
+  h.dt = 1e-4;
+  h.temperature = Table1D({0.0, 25.0}, {1400.0, 1000.0});
+  const PointRun three = run_point_history<Steel>(p, h);
+  const PointRun one = run_steel_1d_history(p, h);
+  ASSERT_TRUE(three.converged) << three.failure;
+  ASSERT_TRUE(one.converged) << one.failure;
+  ASSERT_EQ(three.records.size(), one.records.size());
+  const double scale = max_abs_stress(one);
+  double worst = 0.0, worst_eps = 0.0;
+  for (std::size_t i = 0; i < one.records.size(); ++i) {
+    worst = std::max(worst, std::abs(three.records[i].stress - one.records[i].stress));
+    worst_eps = std::max(worst_eps, std::abs(three.records[i].equivalent_strain - one.records[i].equivalent_strain));
+  }
+  EXPECT_EQ(three.records.back().law, ActiveLaw::kozlowski);
+  EXPECT_LT(worst, 1e-12 * scale);  // the bounds of the short-history agreement test above
+  EXPECT_LT(worst_eps, 1e-15);      // ε̃ ≲ 1e-3 here: 1e-12 relative
+  std::printf("mold steps 1D vs 3D: %zu steps, max |Δσ| = %.3g Pa of %.3g Pa, max |Δε̃| = %.3g\n",
+              one.records.size(), worst, scale, worst_eps);
+}
+
 TEST(SteelPoint, ConstantRateTensionIsIndependentOfTheStep) {
   const Steel::Params p = Steel::make_params(paper_steel());
   PointHistory h;

@@ -16,6 +16,8 @@
 #pragma once
 #include <cmath>
 
+#include "meniscus/material/pow1p.hpp"
+
 namespace meniscus {
 
 inline constexpr double kozlowski_activation_temperature = 44465.0;  ///< Q/R, K
@@ -57,6 +59,45 @@ inline double kozlowski_hardening(const KozlowskiCoefficients& c, double eps) {
   return eps == 0.0 ? 0.0 : std::copysign(c.f1 * std::exp(c.f2 * std::log(std::abs(eps))), eps);
 }
 
+/// |ε|^f2 of the back stress from a reference ε_r kept in the point's history, so that a step spends no exp/log
+/// on it (f2 changes with T, ε changes a little every step):
+///   |ε|^f2 = P_r · exp((f2 − f2_r) L_r) · (1 + u)^f2,   P_r = |ε_r|^f2_r,  L_r = ln|ε_r|,  u = |ε|/|ε_r| − 1.
+/// Both factors are series (|u| < pow1p_series_limit, |(f2 − f2_r) L_r| < kozlowski_reference_exp_limit); outside
+/// them the reference moves to ε, at the cost of the exp/log pair. Every value is one series away from an exactly
+/// computed reference, so no error accumulates along a history (test_creep_laws bounds it against the direct
+/// formula). A zero reference (a value-initialised State) always refreshes.
+struct KozlowskiStrainPower {
+  double inv_abs_strain = 0.0;  ///< 1/|ε_r|; 0: no reference
+  double log_abs_strain = 0.0;  ///< L_r = ln|ε_r|
+  double power = 0.0;           ///< P_r = |ε_r|^f2_r
+  double f2 = 0.0;              ///< f2_r, the exponent P_r holds for
+};
+
+/// exp(δ) to round-off for |δ| < this: Taylor to δ⁶ leaves δ⁷/7! < 2e-18.
+inline constexpr double kozlowski_reference_exp_limit = 1e-2;
+
+/// |ε|^c.f2 for |ε| = abs_eps > 0, with `hardening_power` = Pow1p(c.f2). Refreshes `ref` (to ε, f2 = `f2_stored`,
+/// the exponent as the caller will store it) when the series do not reach; returns whether it did.
+inline bool kozlowski_strain_power(const KozlowskiCoefficients& c, const Pow1p& hardening_power, double abs_eps,
+                                   double f2_stored, KozlowskiStrainPower& ref, double& power) {
+  const double u = abs_eps * ref.inv_abs_strain - 1.0;
+  const double d = (c.f2 - ref.f2) * ref.log_abs_strain;
+  if (std::abs(u) < pow1p_series_limit && std::abs(d) < kozlowski_reference_exp_limit) {
+    const double exp_d =
+        1.0 + d * (1.0 + d * (0.5 + d * (1.0 / 6 + d * (1.0 / 24 + d * (1.0 / 120 + d * (1.0 / 720))))));
+    power = ref.power * exp_d * hardening_power.series(u);
+    return false;
+  }
+  ref.inv_abs_strain = 1.0 / abs_eps;
+  ref.log_abs_strain = std::log(abs_eps);
+  ref.f2 = f2_stored;
+  ref.power = std::exp(f2_stored * ref.log_abs_strain);
+  // the power at c.f2 itself: f2_stored is c.f2 to float precision, so this is a short series
+  const double e = (c.f2 - f2_stored) * ref.log_abs_strain;
+  power = ref.power * (1.0 + e * (1.0 + e * (0.5 + e * (1.0 / 6))));
+  return true;
+}
+
 /// Inelastic rate F(σ, ε), 1/s.
 inline double kozlowski_rate(const KozlowskiCoefficients& c, double sigma_mpa, double eps) {
   const double x = sigma_mpa - kozlowski_hardening(c, eps);
@@ -78,6 +119,9 @@ struct CreepIncrement {
 /// Backward-Euler increment of Kozlowski III from the signed trial stress `trial_mpa`, the old signed hardening
 /// variable `eps_old`, the elastic stiffness `stiffness_mpa` (3μ or E, MPa) and the step `dt` (s).
 CreepIncrement kozlowski_increment(const KozlowskiCoefficients& c, double trial_mpa, double eps_old,
+                                   double stiffness_mpa, double dt);
+/// The same with the back stress h(ε_n) (MPa, signed like ε_n) already known, e.g. from kozlowski_strain_power.
+CreepIncrement kozlowski_increment(const KozlowskiCoefficients& c, double trial_mpa, double eps_old, double h_old,
                                    double stiffness_mpa, double dt);
 
 }  // namespace meniscus

@@ -42,6 +42,12 @@ struct Steel {
     Voigt6 inelastic_strain;    ///< ε_ie, −; includes −ε_th of the stress-free state
     double equivalent_strain;   ///< ε̃, signed equivalent inelastic strain (the hardening variable), −
     ActiveLaw law;              ///< law of the last update
+    // Kozlowski's |ε̃|^f2 at a reference ε̃_r (KozlowskiStrainPower in kozlowski.hpp): a pure function of ε̃_r, so
+    // it stays valid whatever later sets ε̃; zeros (State{}) mean none. f2_r is a float in law's padding.
+    float reference_f2;             ///< f2_r, −
+    double reference_inv_strain;    ///< 1/|ε̃_r|
+    double reference_log_strain;    ///< ln|ε̃_r|
+    double reference_power;         ///< |ε̃_r|^f2_r
   };
 
   /// From a steel MaterialConfig; empty tables are generated from the specification (resolve_steel_tables).
