@@ -174,12 +174,34 @@ double Simulation::choose_step(double dt_max) {
   return dt;
 }
 
-void Simulation::kick_velocities(double dt) {
+double Simulation::kick_and_drift(double dt) {
+  // v^{n+½} = v^{n−½} + ½(Δt^{n−½}+Δt^{n+½}) a^n and u^{n+1} = u^n + Δt v^{n+½} in one pass, with the kinetic
+  // energy at n+½ of the owned nodes. Kinematic BCs were applied before: their DOFs have a = 0, so the kick
+  // leaves the prescribed velocity as it is.
   Model& m = model_;
   const double h = 0.5 * (dt_prev_ + dt);
-  const std::size_t n3 = m.v.size();
-  for (std::size_t i = 0; i < n3; ++i) m.v[i] += h * m.a[i];
-  if (m.out_of_plane.active) m.out_of_plane.rate += h * m.out_of_plane.acceleration;
+  double* v = m.v.data();
+  double* u = m.u.data();
+  const double* a = m.a.data();
+  const double* mass = m.mass.data();
+  const std::uint8_t* owned = m.node_owned.data();
+  double ke = 0.0;
+  for (int i = 0; i < m.num_nodes; ++i) {
+    double v2 = 0.0;
+    for (int d = 0; d < 3; ++d) {
+      const std::size_t k = static_cast<std::size_t>(i) * 3 + d;
+      v[k] += h * a[k];
+      u[k] += dt * v[k];
+      v2 += v[k] * v[k];
+    }
+    ke += owned[i] ? 0.5 * mass[i] * v2 : 0.0;
+  }
+  OutOfPlane& z = m.out_of_plane;
+  if (z.active) {
+    z.rate += h * z.acceleration;
+    z.strain += dt * z.rate;
+  }
+  return ke;
 }
 
 void Simulation::apply_kinematic_bcs(double dt) {
@@ -221,12 +243,6 @@ void Simulation::apply_kinematic_bcs(double dt) {
   }
 }
 
-void Simulation::advance_displacements(double dt) {
-  Model& m = model_;
-  const std::size_t n3 = m.u.size();
-  for (std::size_t i = 0; i < n3; ++i) m.u[i] += dt * m.v[i];
-  if (m.out_of_plane.active) m.out_of_plane.strain += dt * m.out_of_plane.rate;
-}
 
 void Simulation::advance_temperatures(double dt) {
   Model& m = model_;
@@ -275,16 +291,6 @@ void Simulation::compute_accelerations(double dt) {
     z.mass = z.stiffness * (2.0 * dt / f) * (2.0 * dt / f);
     z.acceleration = z.mass > 0.0 ? z.force / z.mass : 0.0;
   }
-}
-
-double Simulation::owned_kinetic_energy() const {
-  const Model& m = model_;
-  double ke = 0.0;
-  for (int i : dist_.owned_nodes) {
-    const double* vi = &m.v[static_cast<std::size_t>(i) * 3];
-    ke += 0.5 * m.mass[i] * (vi[0] * vi[0] + vi[1] * vi[1] + vi[2] * vi[2]);
-  }
-  return ke;
 }
 
 double Simulation::owned_enthalpy() const {
@@ -431,10 +437,8 @@ void Simulation::step(double t_land) {
   const TimeControl& tc = deck_.time;
   const double dt = choose_step(t_land - time_);
   const bool landing = dt_control_ == "output time";
-  kick_velocities(dt);
   apply_kinematic_bcs(dt);
-  const double ke_local = owned_kinetic_energy();  // at n+½
-  advance_displacements(dt);
+  const double ke_local = kick_and_drift(dt);
   boundary_heat_step_ = 0.0;
   advance_temperatures(dt);
   std::fill(m.f.begin(), m.f.end(), 0.0);

@@ -2,8 +2,8 @@
 // The explicit coupled increment (paper Figure 2) and the run around it.
 //
 // One step, as a short list of named kernels:
-//   choose_step → kick_velocities (v^{n+½} = v^{n−½} + ½(Δt^{n−½}+Δt^{n+½}) a^n) → apply_kinematic_bcs →
-//   advance_displacements (u^{n+1} = u^n + Δt v^{n+½}) → advance_temperatures (forward Euler, sub-stepped) →
+//   choose_step → apply_kinematic_bcs → kick_and_drift (v^{n+½} = v^{n−½} + ½(Δt^{n−½}+Δt^{n+½}) a^n,
+//   u^{n+1} = u^n + Δt v^{n+½}, in one pass) → advance_temperatures (forward Euler, sub-stepped) →
 //   compute_internal_forces (material update at u^{n+1}, T^{n+1}) → add_external_loads →
 //   compute_accelerations (a = f/m, ties, out-of-plane DOF) → audit_energy → commit.
 // Temperatures and displacements advance in the same increment without iteration; the gap and the thermal
@@ -96,16 +96,14 @@ class Simulation {
 
  private:
   double choose_step(double dt_max);
-  void kick_velocities(double dt);
   void apply_kinematic_bcs(double dt);
-  void advance_displacements(double dt);
+  double kick_and_drift(double dt);
   void advance_temperatures(double dt);
   void add_external_loads(double t);
   void compute_accelerations(double dt);
   void audit_energy();
   void resolve_tie_constraints();
   void rescale_masses();
-  double owned_kinetic_energy() const;
   double owned_enthalpy() const;
   void reduce_step_sums(double ke_local, double enthalpy_local, double boundary_local);
   void reduce_limits();
