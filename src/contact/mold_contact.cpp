@@ -3,7 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <map>
+#include <string>
 
 #include "meniscus/core/error.hpp"
 
@@ -109,6 +111,49 @@ void MoldContact::add_penalty_masses(Model& m, double target_dt, double f) {
 void MoldContact::restart_at(double t) {
   mold_.set_time(t);
   std::fill(friction_force_.begin(), friction_force_.end(), 0.0);
+}
+
+void MoldContact::save_node_state(std::vector<double>& rows) const {
+  for (std::size_t i = 0; i < nodes_.size(); ++i)
+    rows.insert(rows.end(), {stiffness_[i], gap_[i], pressure_[i], friction_force_[i * 3], friction_force_[i * 3 + 1],
+                             friction_force_[i * 3 + 2]});
+}
+
+void MoldContact::load_node_state(const std::vector<double>& rows) {
+  if (rows.size() != nodes_.size() * node_state_width)
+    throw InputError("contact restart state holds " + std::to_string(rows.size() / node_state_width) +
+                     " nodes, the contact has " + std::to_string(nodes_.size()));
+  for (std::size_t i = 0; i < nodes_.size(); ++i) {
+    const double* r = &rows[i * node_state_width];
+    stiffness_[i] = r[0], gap_[i] = r[1], pressure_[i] = r[2];
+    for (int d = 0; d < 3; ++d) friction_force_[i * 3 + d] = r[3 + d];
+  }
+}
+
+void MoldContact::save(std::vector<char>& out) const {
+  std::vector<double> v{mold_.time(), mold_.translation()[0], mold_.translation()[1], sums_.friction_work,
+                        static_cast<double>(nodes_.size())};
+  save_node_state(v);
+  const char* p = reinterpret_cast<const char*>(v.data());
+  out.insert(out.end(), p, p + v.size() * sizeof(double));
+}
+
+void MoldContact::load(const std::vector<char>& in, std::size_t& offset) {
+  auto read = [&](std::size_t count) {
+    if (offset + count * sizeof(double) > in.size()) throw InputError("contact restart state is truncated");
+    std::vector<double> v(count);
+    std::memcpy(v.data(), in.data() + offset, count * sizeof(double));
+    offset += count * sizeof(double);
+    return v;
+  };
+  const std::vector<double> head = read(5);
+  if (static_cast<std::size_t>(head[4]) != nodes_.size())
+    throw InputError("contact restart state holds " + std::to_string(static_cast<long>(head[4])) +
+                     " nodes, the contact has " + std::to_string(nodes_.size()));
+  load_node_state(read(nodes_.size() * node_state_width));
+  mold_.restore(head[0], {head[1], head[2]});
+  sums_ = ContactSums{};
+  sums_.friction_work = head[3];
 }
 
 double MoldContact::stable_step(const Model& m) const {

@@ -57,6 +57,12 @@ void MoldSurface::set_time(double t) {
   update_vertices();
 }
 
+void MoldSurface::restore(double t, std::array<double, 2> translation) {
+  translation_ = translation;
+  time_ = t;
+  update_vertices();
+}
+
 MoldPoint MoldSurface::closest(double x, double y) const {
   Projection best;
   for (std::size_t i = 0; i + 1 < current_.size(); ++i) {

@@ -13,6 +13,8 @@ Table1D::Table1D(std::vector<double> x, std::vector<double> y) : x_(std::move(x)
   if (x_.empty() || x_.size() != y_.size()) throw std::invalid_argument("table needs equal, non-zero numbers of x and y");
   for (std::size_t i = 1; i < x_.size(); ++i)
     if (!(x_[i] > x_[i - 1])) throw std::invalid_argument("table x values must be strictly increasing");
+  slope_.resize(x_.size() - 1);
+  for (std::size_t i = 0; i + 1 < x_.size(); ++i) slope_[i] = (y_[i + 1] - y_[i]) / (x_[i + 1] - x_[i]);
   if (x_.size() >= 3) {
     const double dx = (x_.back() - x_.front()) / static_cast<double>(x_.size() - 1);
     bool uniform = true;

@@ -30,7 +30,8 @@ void build(const Mesh& mesh, const CellBlock& block, Integration integration, El
   g.point_weight.assign(static_cast<size_t>(nc) * g.points, 0.0);
   g.hourglass.assign(static_cast<size_t>(nc) * g.hourglass_modes * n, 0.0);
   g.hourglass_scale.assign(nc, 0.0);
-  g.conduction.assign(static_cast<size_t>(nc) * n * n, 0.0);
+  constexpr int npairs = n * (n - 1) / 2;
+  g.conduction.assign(static_cast<size_t>(nc) * npairs, 0.0);
   g.stab_vol.assign(nc, 0.0);
   g.stab_dev.assign(nc, 0.0);
   g.stab_hourglass.assign(nc, 0.0);
@@ -46,7 +47,7 @@ void build(const Mesh& mesh, const CellBlock& block, Integration integration, El
     }
     double V = 0.0, mean[n * D] = {};
     double* w = &g.lumped_weight[static_cast<size_t>(c) * n];
-    double* G = &g.conduction[static_cast<size_t>(c) * n * n];
+    double G[n * n] = {};  // ∫ ∇N_a·∇N_b dV, kept as its off-diagonal pairs below
     std::array<std::array<double, n * D>, ngauss> bq;
     std::array<double, ngauss> wq;
     for (int q = 0; q < ngauss; ++q) {
@@ -158,6 +159,12 @@ void build(const Mesh& mesh, const CellBlock& block, Integration integration, El
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, n, n>> eth(Gm, Eigen::EigenvaluesOnly);
     g.stab_thermal[c] = eth.eigenvalues().maxCoeff() / wmin;
     g.length[c] = std::pow(V, 1.0 / D);
+    // Rows of G sum to zero (Σ_b ∇N_b = 0), so Q_a = −k Σ_b G_ab T_b = k Σ_{b≠a} (−G_ab)(T_b − T_a): the
+    // conductances of the pairs a < b are all the heat flow needs (6 numbers for quad4, 28 for hex8, instead of
+    // 16 and 64), and the cell's flows sum to zero exactly.
+    double* pair = &g.conduction[static_cast<size_t>(c) * npairs];
+    for (int a = 0; a < n; ++a)
+      for (int b = a + 1; b < n; ++b) *pair++ = -G[a * n + b];
   }
 }
 

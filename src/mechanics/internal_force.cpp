@@ -52,7 +52,9 @@ void update_block(Model& m, int block_index, Block& blk, MaterialPoints<M>& mp, 
   const double* v = m.v.data();
   const double* T = m.T.data();
   double* f = m.f.data();
-  double omega2_max = 0.0;  // rad²/s², largest Irons bound in the block
+  // Largest Irons bound ω² = num/ρ in the block, kept as the pair (num, ρ): ρ > 0, so num_c ρ_max > num_max ρ_c
+  // compares the quotients without a division per cell.
+  double omega2_num = 0.0, omega2_rho = 1.0;  // Pa/m², kg/m³
   int omega2_cell = -1;
   // The block's sums live in registers (stores to f could alias `s`), continued from the previous blocks in
   // the same order, so they are the same numbers.
@@ -180,11 +182,12 @@ void update_block(Model& m, int block_index, Block& blk, MaterialPoints<M>& mp, 
       for (int d = 0; d < D; ++d) f[conn[a] * 3 + d] += fe[a * 3 + d];
 
     // Irons' bound with the tangent moduli. Δt(ω²) falls monotonically, so the block's limit is that of its
-    // largest ω² (first such cell): one square root per block instead of one per cell.
-    const double omega2 = (lam * g.stab_vol[c] + mu * g.stab_dev[c] +
-                           blk.hourglass_stiffness * (lam + 2.0 * mu) * g.stab_hourglass[c]) / rho_s;
-    if (omega2 > omega2_max) {
-      omega2_max = omega2;
+    // largest ω² (first such cell): one division and square root per block instead of one per cell.
+    const double num = lam * g.stab_vol[c] + mu * g.stab_dev[c] +
+                       blk.hourglass_stiffness * (lam + 2.0 * mu) * g.stab_hourglass[c];
+    if (num * omega2_rho > omega2_num * rho_s) {
+      omega2_num = num;
+      omega2_rho = rho_s;
       omega2_cell = c;
     }
   }
@@ -194,8 +197,8 @@ void update_block(Model& m, int block_index, Block& blk, MaterialPoints<M>& mp, 
   s.gps_force = sum_gps_force;
   s.gps_stiffness = sum_gps_stiffness;
   s.max_iterations = max_iterations;
-  if (omega2_max > 0.0) {
-    const double dtc = 2.0 / std::sqrt(omega2_max) * damping;
+  if (omega2_num > 0.0) {
+    const double dtc = 2.0 / std::sqrt(omega2_num / omega2_rho) * damping;
     if (dtc < s.stable.dt) s.stable = {dtc, block_index, omega2_cell};
   }
 }

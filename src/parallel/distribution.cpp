@@ -223,4 +223,20 @@ std::vector<char> gather_rows(const Communicator& comm, std::span<const char> ro
   return out;
 }
 
+std::vector<std::vector<char>> gather_blobs(const Communicator& comm, const std::vector<char>& blob) {
+  const int size = comm.size();
+  if (size == 1) return {blob};
+  const int n = static_cast<int>(blob.size());
+  std::vector<int> counts(size), displs(size);
+  MPI_Gather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm.raw());
+  int total = 0;
+  for (int r = 0; r < size; ++r) displs[r] = total, total += counts[r];
+  std::vector<char> all(comm.is_root() ? total : 0);
+  MPI_Gatherv(blob.data(), n, MPI_BYTE, all.data(), counts.data(), displs.data(), MPI_BYTE, 0, comm.raw());
+  std::vector<std::vector<char>> out;
+  if (comm.is_root())
+    for (int r = 0; r < size; ++r) out.emplace_back(all.begin() + displs[r], all.begin() + displs[r] + counts[r]);
+  return out;
+}
+
 }  // namespace meniscus

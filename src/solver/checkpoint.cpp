@@ -7,12 +7,13 @@
 #include <type_traits>
 
 #include "meniscus/core/error.hpp"
+#include "meniscus/parallel/distribution.hpp"
 #include "meniscus/solver/simulation.hpp"
 
 namespace meniscus {
 namespace {
 
-constexpr char magic[8] = {'M', 'N', 'S', 'C', 'K', 'P', 'T', '2'};
+constexpr char magic[8] = {'M', 'N', 'S', 'C', 'K', 'P', 'T', '3'};
 constexpr int node_row = 15;  // u v a f (3 each), mass, T, H
 constexpr int cell_row = 10;  // stress (6), λ, μ, scaled density, liquid
 
@@ -42,6 +43,12 @@ struct In {
   void get(T& v) {
     is.read(reinterpret_cast<char*>(&v), sizeof(T));
     if (!is) throw InputError(file.string() + ": truncated checkpoint");
+  }
+  std::vector<char> bytes_of(std::uint64_t n) {
+    std::vector<char> b(n);
+    is.read(b.data(), static_cast<std::streamsize>(n));
+    if (!is) throw InputError(file.string() + ": truncated checkpoint");
+    return b;
   }
   std::vector<char> bytes(std::uint64_t expected) {
     std::uint64_t n = 0;
@@ -91,6 +98,11 @@ void Simulation::write_checkpoint(const std::filesystem::path& file) const {
         },
         b.material);
   }
+  // Mold contact: each rank's exact state (friction, mold translation) as one blob, in rank order. A restart
+  // on the same number of ranks reloads it exactly; on another number the molds are re-set at the restart time.
+  std::vector<char> contact_blob;
+  for (const MoldContact& c : contacts_) c.save(contact_blob);
+  const std::vector<std::vector<char>> contact_blobs = gather_blobs(comm_, contact_blob);
   if (!comm_.is_root()) return;
   const Scalars sc{time_, dt_prev_, dt_nominal_, steps_, steps_since_scaling_, thermal_substeps_, enthalpy0_,
                    ke_checkpoint_, added_mass_ratio_, initial_limit_, mech_limit_.dt, thermal_limit_.dt, sums_.gps_force,
@@ -106,6 +118,9 @@ void Simulation::write_checkpoint(const std::filesystem::path& file) const {
     for (std::size_t k = 0; k < nt; ++k) put(os, tie_force_[k]), put(os, tie_mass_[k]);
     put_bytes(os, nodes);
     for (std::size_t b = 0; b < cells.size(); ++b) put_bytes(os, cells[b]), put_bytes(os, states[b]);
+    const std::uint64_t ranks = contact_blobs.size();
+    put(os, ranks);
+    for (const auto& blob : contact_blobs) put_bytes(os, blob);
     if (!os) throw InputError("cannot write checkpoint " + tmp.string());
   }
   std::filesystem::rename(tmp, file);
@@ -167,6 +182,22 @@ void Simulation::read_checkpoint(const std::filesystem::path& file) {
           }
         },
         b.material);
+  }
+  // Mold contact state (see write_checkpoint).
+  std::uint64_t ranks = 0;
+  in.get(ranks);
+  std::vector<char> mine;
+  for (std::uint64_t r = 0; r < ranks; ++r) {
+    std::uint64_t n = 0;
+    in.get(n);
+    std::vector<char> blob = in.bytes_of(n);
+    if (static_cast<int>(r) == comm_.rank()) mine = std::move(blob);
+  }
+  if (ranks == static_cast<std::uint64_t>(comm_.size())) {
+    std::size_t offset = 0;
+    for (MoldContact& c : contacts_) c.load(mine, offset);
+  } else {
+    for (MoldContact& c : contacts_) c.restart_at(time_);
   }
 }
 

@@ -139,7 +139,6 @@ RunSummary Simulation::run(const RunOptions& opt) {
   initialize();
   if (!opt.restart_dir.empty()) {
     read_checkpoint(opt.restart_dir / "checkpoint.bin");
-    for (MoldContact& c : contacts_) c.restart_at(time_);
     if (opt.stop_time > 0.0 && opt.stop_time <= time_)
       throw InputError("--stop-time " + std::to_string(opt.stop_time) + " s is not after the checkpoint time " +
                        std::to_string(time_) + " s of " + opt.restart_dir.string());

@@ -10,19 +10,26 @@ template <int N>
 void conduct_block(const Block& b, const ThermalMaterial& mat, const double* T, double* Q) {
   const int nc = b.geometry.cells;
   const std::int32_t* conn = b.cells_to_nodes.data();
-  const double* G = b.geometry.conduction.data();
-  for (int c = 0; c < nc; ++c, conn += N, G += N * N) {
+  // Q_a = −k Σ_b G_ab T_b = k Σ_{b≠a} c_ab (T_b − T_a) with the pair conductances c_ab = −G_ab (element_geometry.hpp):
+  // N(N−1)/2 stored numbers per cell instead of N², and each pair's flow enters its two nodes with opposite signs.
+  constexpr int npairs = N * (N - 1) / 2;
+  const double* C = b.geometry.conduction.data();
+  for (int c = 0; c < nc; ++c, conn += N, C += npairs) {
     double Te[N], Tm = 0.0;
     for (int a = 0; a < N; ++a) {
       Te[a] = T[conn[a]];
       Tm += Te[a];
     }
     const double k = mat.conductivity(Tm * (1.0 / N));
-    for (int a = 0; a < N; ++a) {
-      double s = 0.0;
-      for (int bb = 0; bb < N; ++bb) s += G[a * N + bb] * Te[bb];
-      Q[conn[a]] -= k * s;
-    }
+    double q[N] = {};
+    const double* pair = C;
+    for (int a = 0; a < N; ++a)
+      for (int bb = a + 1; bb < N; ++bb) {
+        const double flow = *pair++ * (Te[bb] - Te[a]);  // into a, out of b
+        q[a] += flow;
+        q[bb] -= flow;
+      }
+    for (int a = 0; a < N; ++a) Q[conn[a]] += k * q[a];
   }
 }
 
@@ -100,14 +107,25 @@ void stable_step_block(const Model& m, int bi, StableStep& s) {
   const double* T = m.T.data();
   const bool k_constant = mat.conductivity.is_constant();
   const double k0 = mat.conductivity(0.0);
+  // Δt_c = 2ρ c_p/(k s_c): the smallest is kept as the pair (c_p, k s_c) (both > 0), compared by
+  // cross-multiplication, so the block takes one division, not one per cell.
+  double best_cp = 0.0, best_den = 0.0;  // J/(kg K), W/(m K) · 1/m²
+  int best = -1;
   for (int c = 0; c < b.geometry.cells; ++c, conn += N) {
     double Tm = 0.0;
     for (int a = 0; a < N; ++a) Tm += T[conn[a]];
-    Tm /= N;
+    Tm *= 1.0 / N;
     const double cp = mat.sensible_heat(Tm);
-    const double k = k_constant ? k0 : mat.conductivity(Tm);
-    const double dt = 2.0 * mat.density * cp / (k * stab[c]);
-    if (dt < s.dt) s = {dt, bi, c};
+    const double den = (k_constant ? k0 : mat.conductivity(Tm)) * stab[c];
+    if (best < 0 || cp * best_den < best_cp * den) {
+      best_cp = cp;
+      best_den = den;
+      best = c;
+    }
+  }
+  if (best >= 0) {
+    const double dt = 2.0 * mat.density * best_cp / best_den;
+    if (dt < s.dt) s = {dt, bi, best};
   }
 }
 

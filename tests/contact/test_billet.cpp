@@ -5,13 +5,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <vector>
 
 #include "contact/billet_probe.hpp"
-#include "contact/contact_stepper.hpp"
 #include "meniscus/solver/load_case.hpp"
-#include "meniscus/thermal/heat_conduction.hpp"
+#include "meniscus/solver/simulation.hpp"
 
 namespace meniscus {
 namespace {
@@ -21,41 +21,52 @@ TEST(Billet, ShortRunClosesTheHeatBalanceAndTheMoldCarriesTheFerrostaticLoad) {
   // The case on a coarser mesh (about 3000 cells) so that the test takes seconds, without taper: a tapering mold
   // also squeezes the slice tangentially (a force of the liquid's 0.01 MPa strength times the slice thickness),
   // which is not part of the ferrostatic balance checked here.
+  // The deck's end (17 s) is kept, so that the solver's KE/SE audit counts from 1 % of it (0.17 s) as in the real
+  // run; with time.end = 0.5 it would count from 5 ms, where the all-liquid slice holds next to no strain energy
+  // (0.68 at this step, 0.19 at 5e-5 s, 0.022 at 2.5e-5 s).
   const Case c = load_case(MENISCUS_SOURCE_DIR "/cases/billet.toml",
-                           {"time.end=0.5", "output.times=[0.5]", "time.target_dt=1e-4", "mesh.parameters.h_t=1e-3",
-                            "mesh.parameters.h_mold=0.5e-3", "mesh.parameters.h_liquid=1.2e-3", "contact[0].taper=0.0"});
-  test::ContactStepper s(c.deck, c.mesh);
-  const Model& m = s.m;
-  const MoldContact& mc = s.contacts.at(0);
+                           {"time.target_dt=1e-4", "mesh.parameters.h_t=1e-3", "mesh.parameters.h_mold=0.5e-3",
+                            "mesh.parameters.h_liquid=1.2e-3", "contact[0].taper=0.0"});
+  ASSERT_TRUE(c.deck.thermal_bcs.empty()) << "the heat check below assumes the gap is the only heat path";
+  Simulation s(c.deck, c.mesh, Communicator::world());
+  s.initialize();
+  const Model& m = s.model();
+  const MoldContact& mc = s.contacts().at(0);
   std::vector<int> cut;  // nodes on the y = 0 symmetry plane: their support reaction is the slice's membrane force
   for (int i = 0; i < m.num_nodes; ++i)
     if (std::abs(m.x[i * 3 + 1]) < 1e-12) cut.push_back(i);
-  double max_ratio = 0.0, early_ratio = 0.0, fy_sum = 0.0, fx_sum = 0.0, load_sum = 0.0, residual_sum = 0.0;
+  double fy_sum = 0.0, fx_sum = 0.0, load_sum = 0.0, residual_sum = 0.0, gap_heat = 0.0;
+  std::vector<double> scratch(m.num_nodes, 0.0);
+  double q_prev = mc.add_heat(m, 0.0, scratch);
   int samples = 0;
-  while (s.t < t_end - 1e-12) {
+  while (s.time() < t_end - 1e-12) {
     s.step();
-    // While the slice is all liquid (the first ~0.25 s) its strain energy is nearly nil and the ratio means little.
-    (s.t > 0.5 * t_end ? max_ratio : early_ratio) = std::max(s.t > 0.5 * t_end ? max_ratio : early_ratio,
-                                                             s.energy_ratio());
-    if (s.t > 0.5 * t_end) {
+    // A second quadrature of the heat through the gap: eq. 28 at the end of each step, trapezoidal in time.
+    const double q = mc.add_heat(m, s.time(), scratch);
+    gap_heat += 0.5 * s.last_dt() * (q_prev + q);
+    q_prev = q;
+    if (s.time() > 0.5 * t_end) {
       double support = 0.0;
       for (int n : cut) support -= m.f[static_cast<std::size_t>(n) * 3 + 1];
-      residual_sum += mc.sums().normal_force[1] + mc.sums().friction_force[1] + test::pressure_resultant(m, s.t)[1] +
-                      support;
+      residual_sum += mc.sums().normal_force[1] + mc.sums().friction_force[1] +
+                      test::pressure_resultant(m, s.time())[1] + support;
       // The mold carries p over each full half face a: the liquid behind the shell transmits the pressure that
       // acts on the slice's inner boundary and across the symmetry cut of the other arm.
-      const double p = m.pressures.at(0).value(s.t);
+      const double p = m.pressures.at(0).value(s.time());
       fx_sum += mc.sums().normal_force[0];
       fy_sum += mc.sums().normal_force[1];
       load_sum += p * 0.06;
       ++samples;
     }
   }
-  // Heat: the mold gap is the only boundary with heat flow, so Σ C ΔH equals the integrated gap heat.
-  const double stored = stored_enthalpy(m) - s.enthalpy0;
-  EXPECT_NEAR(stored, s.contact_heat, 1e-9 * std::abs(s.contact_heat));
-  EXPECT_LT(s.contact_heat, 0.0);
-  EXPECT_LT(max_ratio, 0.05);
+  const EnergyAudit& e = s.energy();
+  // The solver's audit: Σ C ΔH equals the heat that crossed the boundary.
+  EXPECT_NEAR(e.stored_enthalpy_change, e.boundary_heat, 1e-9 * std::abs(e.boundary_heat));
+  EXPECT_LT(e.boundary_heat, 0.0);
+  // ... and that heat is the gap's (the sub-steps' forward-Euler sum against a trapezoid over whole steps).
+  EXPECT_NEAR(e.boundary_heat, gap_heat, 0.01 * std::abs(gap_heat));
+  // Quasi-static (paper: KE under 5 % of the strain energy), by the solver's own criterion.
+  EXPECT_LT(e.max_ke_se_ratio, 0.05);
   // Quasi-static balance in the mean: the mold's force equals the ferrostatic load on the slice plus the membrane
   // force the slice carries across its y = 0 symmetry cut (the inertia of the scaled masses is what remains).
   EXPECT_LT(std::abs(residual_sum / samples), 0.05 * load_sum / samples);
@@ -75,9 +86,10 @@ TEST(Billet, ShortRunClosesTheHeatBalanceAndTheMoldCarriesTheFerrostaticLoad) {
   }
   EXPECT_GT(mirrored, m.num_nodes / 2);
   EXPECT_LT(asym, 0.5) << "temperature asymmetry about the diagonal, °C";
-  std::printf("billet 0.5 s: steps %ld, KE/(SE+Wp) max %.4f (first half %.3f), residual %.2f N/m, contact -Fy %.2f, -Fx %.2f, load %.2f N/m, heat %.1f J/m, "
-              "asym %.3g C, face shell %.3f mm\n",
-              s.steps, max_ratio, early_ratio, residual_sum / samples, -fy_sum / samples, -fx_sum / samples, load_sum / samples, s.contact_heat, asym,
+  std::printf("billet 0.5 s: steps %ld, KE/(SE+Wp) max %.4f, residual %.2f N/m, contact -Fy %.2f, -Fx %.2f, "
+              "load %.2f N/m, heat %.1f J/m (gap quadrature %.1f), asym %.3g C, face shell %.3f mm\n",
+              s.steps(), e.max_ke_se_ratio, residual_sum / samples, -fy_sum / samples, -fx_sum / samples,
+              load_sum / samples, e.boundary_heat, gap_heat, asym,
               1e3 * test::isotherm_depth(m, test::symmetry_line(m, 0), m.thermal_materials[0].solidus));
 }
 

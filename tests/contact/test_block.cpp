@@ -7,8 +7,9 @@
 #include <cmath>
 #include <cstdio>
 
-#include "contact/contact_stepper.hpp"
+#include "meniscus/core/error.hpp"
 #include "meniscus/core/structured_mesh.hpp"
+#include "meniscus/solver/simulation.hpp"
 #include "support/test_decks.hpp"
 
 namespace meniscus {
@@ -19,6 +20,15 @@ constexpr double E = 200e9, nu = 0.3, rho = 7800.0;
 const double lambda2mu = E * (1 - nu) / ((1 + nu) * (1 - 2 * nu));
 
 Mesh block_mesh() { return make_box_mesh(BoxSpec{{8, 4, 1}, {W, H, 1}, {0, 0, 0}, 2}); }
+
+/// Σ −p(t) ∫N n dA · v: the power of the pressure loads for a velocity field v, W (W/m in 2D).
+double pressure_power(const Model& m, double t, const std::vector<double>& v) {
+  double w = 0.0;
+  for (const PressureLoad& p : m.pressures)
+    for (std::size_t i = 0; i < p.nodes.size(); ++i)
+      for (int d = 0; d < m.dim; ++d) w -= p.value(t) * p.area_normal[i * 3 + d] * v[p.nodes[i] * 3 + d];
+  return w;
+}
 
 ContactConfig floor_contact(double friction) {
   ContactConfig c;
@@ -48,22 +58,27 @@ TEST(MoldContact, PressedBlockCarriesTheLoadWithinThePenaltyTolerance) {
   const Mesh mesh = block_mesh();
   Deck d = pressed_deck(p0, ramp, 0.1);
   d.mechanical_bcs.push_back(test::fixed("xmin", true, false));
-  test::ContactStepper s(d, mesh);
-  double force_sum = 0.0, pen_sum = 0.0, max_pen = 0.0, max_imbalance = 0.0;
+  Simulation s(d, mesh, Communicator::world());
+  s.initialize();
+  const Model& m = s.model();
+  double force_sum = 0.0, pen_sum = 0.0, max_pen = 0.0, max_imbalance = 0.0, external_work = 0.0;
   int samples = 0;
-  while (s.t < ramp + hold) {
+  while (s.time() < ramp + hold) {
+    // The pressure's work over the step, trapezoidal in the load: ½ (f(t_n) + f(t_n+1)) · Δt v^{n+½}.
+    const double t0 = s.time();
     s.step();
-    const ContactSums& c = s.contacts[0].sums();
+    external_work += 0.5 * s.last_dt() * (pressure_power(m, t0, m.v) + pressure_power(m, s.time(), m.v));
+    const ContactSums& c = s.contacts()[0].sums();
     max_pen = std::max(max_pen, c.max_penetration);
     // Energy: what the pressure did is held as kinetic, strain, hourglass and penalty energy or was dissipated by
     // friction; nothing may be created.
-    const double held = s.kinetic_energy() + s.sums.strain_energy + s.sums.hourglass_energy + c.penalty_energy +
-                        c.friction_work;
-    if (s.t > 0.2 * ramp) max_imbalance = std::max(max_imbalance, (held - s.external_work) / s.external_work);
-    if (s.t > ramp) {
+    const EnergyAudit& e = s.energy();
+    const double held = e.kinetic + e.strain + e.hourglass + c.penalty_energy + c.friction_work;
+    if (s.time() > 0.2 * ramp) max_imbalance = std::max(max_imbalance, (held - external_work) / external_work);
+    if (s.time() > ramp) {
       force_sum += c.normal_force[1];
       // Area-weighted mean penetration (k_a ∝ A_a, so Σ f = (λ+2μ)/h Σ A g: this mean is exact at equilibrium).
-      const MoldContact& mc = s.contacts[0];
+      const MoldContact& mc = s.contacts()[0];
       double ag = 0.0, a = 0.0;
       for (std::size_t i = 0; i < mc.gap().size(); ++i) ag -= mc.area()[i] * mc.gap()[i], a += mc.area()[i];
       pen_sum += ag / a;
@@ -85,37 +100,79 @@ TEST(MoldContact, PressedBlockCarriesTheLoadWithinThePenaltyTolerance) {
 TEST(MoldContact, SlidingBlockStopsWhereCoulombFrictionSays) {
   const double p0 = 1e6, mu = 0.3, v0 = 1.0, settle = 60e-6;
   const Mesh mesh = block_mesh();
-  test::ContactStepper s(pressed_deck(p0, 0.5 * settle, mu), mesh);
-  // Settle under the load with every x held, then release the block at v0.
-  KinematicBc hold;
-  hold.kind = MechanicalBcKind::fixed;
-  for (int i = 0; i < s.m.num_nodes; ++i) hold.dofs.push_back(i * 3);
-  s.m.kinematic_bcs.push_back(hold);
-  while (s.t < settle) s.step();
-  s.m.kinematic_bcs.pop_back();
+  Simulation s(pressed_deck(p0, 0.5 * settle, mu), mesh, Communicator::world());
+  s.initialize();
+  Model& m = s.model();
+  // Settle under the load while every x is driven at v0 (the block slides, friction at its Coulomb limit), then
+  // release it: from there only friction decelerates it. (Releasing a block at rest with a velocity kick would
+  // trip the solver's runaway check, which compares the kinetic energy with its value 256 steps earlier.)
+  KinematicBc drive;
+  drive.kind = MechanicalBcKind::velocity;
+  drive.value = Table1D(v0);
+  for (int i = 0; i < m.num_nodes; ++i) drive.dofs.push_back(i * 3);
+  m.kinematic_bcs.push_back(drive);
+  while (s.time() < settle) s.step();
+  m.kinematic_bcs.pop_back();
+  const double work0 = s.contacts()[0].sums().friction_work;
   double m_total = 0.0, x0 = 0.0;
-  for (int i = 0; i < s.m.num_nodes; ++i) {
-    s.m.v[i * 3] = v0;
-    m_total += s.m.mass[i];
-    x0 += s.m.mass[i] * s.m.u[i * 3];
+  for (int i = 0; i < m.num_nodes; ++i) {
+    m_total += m.mass[i];
+    x0 += m.mass[i] * m.u[i * 3];
   }
   const double t_stop = m_total * v0 / (mu * p0 * W);
   const double expected = m_total * v0 * v0 / (2 * mu * p0 * W);
-  const double t_release = s.t;
-  while (s.t < t_release + 2.0 * t_stop) s.step();
+  const double t_release = s.time();
+  while (s.time() < t_release + 2.0 * t_stop) s.step();
   double x = 0.0, p = 0.0;
-  for (int i = 0; i < s.m.num_nodes; ++i) {
-    x += s.m.mass[i] * s.m.u[i * 3];
-    p += s.m.mass[i] * s.m.v[i * 3];
+  for (int i = 0; i < m.num_nodes; ++i) {
+    x += m.mass[i] * m.u[i * 3];
+    p += m.mass[i] * m.v[i * 3];
   }
   const double travelled = (x - x0) / m_total;
   EXPECT_NEAR(travelled, expected, 0.03 * expected);
   std::printf("sliding: travelled/expected %.4f, friction work/KE0 %.4f\n", travelled / expected,
-              s.contacts[0].sums().friction_work / (0.5 * m_total * v0 * v0));
+              (s.contacts()[0].sums().friction_work - work0) / (0.5 * m_total * v0 * v0));
   // Stopped and sticking: the remaining momentum is elastic ringing, far below the initial one.
   EXPECT_LT(std::abs(p), 0.02 * m_total * v0);
   // Friction dissipated the kinetic energy it took.
-  EXPECT_NEAR(s.contacts[0].sums().friction_work, 0.5 * m_total * v0 * v0, 0.05 * 0.5 * m_total * v0 * v0);
+  EXPECT_NEAR(s.contacts()[0].sums().friction_work - work0, 0.5 * m_total * v0 * v0, 0.05 * 0.5 * m_total * v0 * v0);
+}
+
+TEST(MoldContact, SaveAndLoadRestoreTheContactStateBitForBit) {
+  // A mold sliding under the pressed block drags it by friction (stick, then slip): the tangential forces and the
+  // mold's step-by-step translation are history. A contact rebuilt from the deck and loaded from save() must then
+  // give exactly the forces of the one the solver keeps stepping.
+  const Mesh mesh = block_mesh();
+  Deck d = pressed_deck(1e6, 20e-6, 0.3);
+  d.contacts[0].velocity_x = Table1D({0.0, 400e-6}, {0.0, 0.5});  // 1250 m/s²: within what μ p W can drag
+  Simulation s(d, mesh, Communicator::world());
+  s.initialize();
+  const Model& m = s.model();
+  while (s.time() < 30e-6) s.step();
+  std::vector<char> saved;
+  s.contacts()[0].save(saved);
+  MoldContact copy(d.contacts[0], mesh, m);
+  std::size_t offset = 0;
+  copy.load(saved, offset);
+  EXPECT_EQ(offset, saved.size());
+  std::vector<double> f(m.f.size());
+  int stuck = 0;
+  for (int k = 0; k < 200; ++k) {
+    s.step();
+    std::fill(f.begin(), f.end(), 0.0);
+    copy.add_forces(m, s.time(), s.last_dt(), f);
+    const MoldContact& live = s.contacts()[0];
+    ASSERT_EQ(copy.sums().friction_force, live.sums().friction_force) << "step " << k;
+    ASSERT_EQ(copy.sums().normal_force, live.sums().normal_force) << "step " << k;
+    ASSERT_EQ(copy.sums().friction_work, live.sums().friction_work) << "step " << k;
+    ASSERT_EQ(copy.gap(), live.gap()) << "step " << k;
+    ASSERT_EQ(copy.mold().vertices(), live.mold().vertices()) << "step " << k;
+    stuck += std::abs(live.sums().friction_force[0]) < 0.3 * std::abs(live.sums().normal_force[1]) * 0.99;
+  }
+  EXPECT_GT(stuck, 0) << "the history must include sticking nodes";
+  std::vector<char> bad(saved.begin(), saved.begin() + 16);
+  offset = 0;
+  EXPECT_THROW(copy.load(bad, offset), InputError);
 }
 
 TEST(MoldContact, CoolingBlockOpensTheGapOfItsThermalContraction) {
@@ -133,21 +190,25 @@ TEST(MoldContact, CoolingBlockOpensTheGapOfItsThermalContraction) {
   c.mold_temperature = Table1D(1000.0);       // no heat flow: the temperature is prescribed below
   d.contacts.push_back(c);
   const Mesh mesh = block_mesh();
-  test::ContactStepper s(d, mesh);
-  const ThermalMaterial& tm = s.m.thermal_materials[0];
+  Simulation s(d, mesh, Communicator::world());
+  s.initialize();
+  Model& m = s.model();
+  const ThermalMaterial& tm = m.thermal_materials[0];
   double gap_sum = 0.0, pressure_max = 0.0;
   int samples = 0;
-  while (s.t < ramp + hold) {
-    const double T = 1000.0 + dT * std::min(1.0, (s.t + s.dt) / ramp);
-    for (int i = 0; i < s.m.num_nodes; ++i) s.m.T[i] = T, s.m.H[i] = tm.enthalpy(T);
+  while (s.time() < ramp + hold) {
+    // The step to come is the last one's (fixed by the mass scaling or the natural limit).
+    const double T = 1000.0 + dT * std::min(1.0, (s.time() + s.last_dt()) / ramp);
+    for (int i = 0; i < m.num_nodes; ++i) m.T[i] = T, m.H[i] = tm.enthalpy(T);
     s.step();
-    for (int i = 0; i < s.m.num_nodes; ++i) s.m.T[i] = T, s.m.H[i] = tm.enthalpy(T);
-    if (s.t > ramp) {
+    for (int i = 0; i < m.num_nodes; ++i) m.T[i] = T, m.H[i] = tm.enthalpy(T);
+    if (s.time() > ramp) {
+      const MoldContact& mc = s.contacts()[0];
       double g = 0.0;
-      for (double gi : s.contacts[0].gap()) g += gi / s.contacts[0].gap().size();
+      for (double gi : mc.gap()) g += gi / mc.gap().size();
       gap_sum += g;
       ++samples;
-      for (double pi : s.contacts[0].pressure()) pressure_max = std::max(pressure_max, pi);
+      for (double pi : mc.pressure()) pressure_max = std::max(pressure_max, pi);
     }
   }
   // Plane strain, free in x and y: ε_xx = (1+ν) α ΔT, so the face recedes by (1+ν) α |ΔT| W.

@@ -52,7 +52,21 @@ class MoldContact {
   double stable_step(const Model& model) const;
 
   /// After a restart at time t: the mold moves to its position at t, the tangential (stick) forces start from zero.
+  /// (Approximate; save/load below restore the exact state.)
   void restart_at(double t);
+
+  /// Restart state per contact node, in nodes() order: k_a, gap, pressure, f_t (3 components).
+  static constexpr int node_state_width = 6;
+  /// Appends node_state_width doubles per contact node (nodes() order) to rows.
+  void save_node_state(std::vector<double>& rows) const;
+  /// Reads what save_node_state wrote (same nodes() order); rows.size() must be nodes().size() × width.
+  void load_node_state(const std::vector<double>& rows);
+  /// Appends the whole restart state to out: mold time and step-by-step translation, friction work, then the
+  /// node rows. load(in, offset) reads it back from in[offset] and advances offset; after it the next add_forces
+  /// and add_heat are bit-identical to the uninterrupted run's. Throws InputError if the contact-node count
+  /// differs (another mesh or decomposition). For N → M ranks use the node rows with global node ids instead.
+  void save(std::vector<char>& out) const;
+  void load(const std::vector<char>& in, std::size_t& offset);
 
   const std::vector<std::int32_t>& nodes() const { return nodes_; }
   const std::vector<double>& gap() const { return gap_; }            ///< m per contact node (> 0 open)

@@ -37,6 +37,10 @@ class MoldSurface {
   /// Sets the mold at time t exactly (integrates the translation tables from 0; used at start/restart).
   void set_time(double t);
   double time() const { return time_; }
+  /// Translation accumulated step by step since t = 0, m (set_time recomputes it by quadrature instead).
+  const std::array<double, 2>& translation() const { return translation_; }
+  /// Restores a saved state exactly (restart): the time and the step-by-step translation.
+  void restore(double time, std::array<double, 2> translation);
 
   MoldPoint closest(double x, double y) const;
   const std::vector<std::array<double, 2>>& vertices() const { return current_; }

@@ -4,7 +4,8 @@
 // Outside [x_front, x_back] the end values are held constant. A table with one point is a constant. Tables are
 // data, never constants in code: the steel models generate them from the property specification and a deck can
 // replace any of them. Evaluation is O(1) for uniformly spaced tables (the generated ones) and a short binary
-// search otherwise.
+// search otherwise. Each segment's slope s_i = (y_{i+1} − y_i)/(x_{i+1} − x_i) is stored, so a lookup is
+// y_i + (x − x_i) s_i with no division (it runs several times per material point and node each step).
 #pragma once
 #include <algorithm>
 #include <cstddef>
@@ -51,6 +52,7 @@ class Table1D {
   std::size_t segment(double x) const;  ///< i such that x_[i] <= x < x_[i+1], clamped to [0, n-2]
 
   std::vector<double> x_, y_;
+  std::vector<double> slope_;  ///< per segment (n − 1 entries), y units per x unit
   double inv_dx_ = 0.0;  ///< 1/spacing when uniform, else 0
 };
 
@@ -75,15 +77,13 @@ inline double Table1D::operator()(double x) const {
   if (n == 1 || x <= x_.front()) return y_.front();
   if (x >= x_.back()) return y_.back();
   const std::size_t i = segment(x);
-  const double t = (x - x_[i]) / (x_[i + 1] - x_[i]);
-  return y_[i] + t * (y_[i + 1] - y_[i]);
+  return y_[i] + (x - x_[i]) * slope_[i];
 }
 
 inline double Table1D::slope(double x) const {
   const std::size_t n = x_.size();
   if (n == 1 || x < x_.front() || x > x_.back()) return 0.0;
-  const std::size_t i = segment(x);
-  return (y_[i + 1] - y_[i]) / (x_[i + 1] - x_[i]);
+  return slope_[segment(x)];
 }
 
 }  // namespace meniscus

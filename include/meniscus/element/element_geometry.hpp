@@ -33,7 +33,8 @@ struct ElementGeometry {
   std::vector<double> point_weight;   ///< w_q det J_q [cell*points + q] (sums to volume)
   std::vector<double> hourglass;      ///< γ_{k,a} [(cell*modes + k)*nodes + a] (reduced only)
   std::vector<double> hourglass_scale;  ///< V Σ_a|b_a|² per cell (scales the hourglass stiffness)
-  std::vector<double> conduction;     ///< ∫ ∇N_a·∇N_b dV [cell*nodes*nodes + a*nodes + b]
+  std::vector<double> conduction;     ///< pair conductance −∫ ∇N_a·∇N_b dV, m^(D−2), for a < b in the order
+                                      ///< (0,1), (0,2), …, (n−2,n−1) [cell*n(n−1)/2 + pair]
   std::vector<double> stab_vol, stab_dev, stab_hourglass, stab_thermal;  ///< per cell, see above
   std::vector<double> length;         ///< characteristic length (bulk viscosity), m
 };

@@ -66,4 +66,7 @@ Mesh distribute_mesh(const Mesh& global, const Communicator& comm, Distribution&
 std::vector<char> gather_rows(const Communicator& comm, std::span<const char> rows, std::size_t row_bytes,
                               std::span<const std::int64_t> global_ids, std::int64_t global_rows);
 
+/// Gathers one variable-length byte string per rank to rank 0 (in rank order); other ranks get an empty list.
+std::vector<std::vector<char>> gather_blobs(const Communicator& comm, const std::vector<char>& blob);
+
 }  // namespace meniscus
