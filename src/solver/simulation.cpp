@@ -390,7 +390,7 @@ std::string Simulation::describe_limit(const StableStep& local, double global_dt
   // Collective: the lowest rank that holds the controlling cell names it for everyone.
   const bool mine = local.block >= 0 && local.dt == global_dt;
   const std::string text = mine ? describe_cell(local.block, local.cell) : std::string("no cell");
-  return comm_.broadcast_from_lowest(mine, text) + (comm_.size() > 1 ? " (rank-local numbering of gmsh tags)" : "");
+  return comm_.broadcast_from_lowest(mine, text);  // cells keep their gmsh tags on every rank
 }
 
 void Simulation::audit_energy() {
