@@ -166,8 +166,21 @@ RunSummary Simulation::run(const RunOptions& opt) {
     if (probes && root) probes->write(opt.output_dir, output_index, time_, fields.nodes, fields.cells);
     ++output_index;
   };
-  // Snapshot for "the last good state" on failure, refreshed every 100 steps.
-  Model snapshot_model;
+  // "The last good state" for a failure, refreshed every 100 steps: only the fields the output reads change
+  // during a run (geometry and boundary data do not), so only those are copied.
+  struct Snapshot {
+    std::vector<double> u, v, T;
+    std::vector<std::vector<double>> stress, density;
+    std::vector<BlockMaterial> material;
+    void swap_with(Model& m) {
+      u.swap(m.u), v.swap(m.v), T.swap(m.T);
+      for (std::size_t b = 0; b < m.blocks.size(); ++b) {
+        stress[b].swap(m.blocks[b].stress);
+        density[b].swap(m.blocks[b].scaled_density);
+        std::swap(material[b], m.blocks[b].material);
+      }
+    }
+  } snapshot;
   double snapshot_time = time_;
   bool have_snapshot = false;
 
@@ -202,7 +215,16 @@ RunSummary Simulation::run(const RunOptions& opt) {
         break;
       }
       if (steps_ % 100 == 0) {
-        snapshot_model = model_;
+        // Vector assignment reuses the storage after the first copy: no allocation in later passes.
+        snapshot.u = model_.u, snapshot.v = model_.v, snapshot.T = model_.T;
+        snapshot.stress.resize(model_.blocks.size());
+        snapshot.density.resize(model_.blocks.size());
+        snapshot.material.resize(model_.blocks.size(), model_.blocks.front().material);
+        for (std::size_t b = 0; b < model_.blocks.size(); ++b) {
+          snapshot.stress[b] = model_.blocks[b].stress;
+          snapshot.density[b] = model_.blocks[b].scaled_density;
+          snapshot.material[b] = model_.blocks[b].material;
+        }
         snapshot_time = time_;
         have_snapshot = true;
       }
@@ -242,13 +264,13 @@ RunSummary Simulation::run(const RunOptions& opt) {
     std::signal(SIGINT, previous_handler);
     fill(std::chrono::duration<double>(clock::now() - wall0).count());
     if (writer && have_snapshot) {
-      std::swap(model_, snapshot_model);
+      snapshot.swap_with(model_);
       const double t_fail = time_;
       time_ = snapshot_time;
       write_output();
       writer->close();
       time_ = t_fail;
-      std::swap(model_, snapshot_model);
+      snapshot.swap_with(model_);
       sum.status = std::string("failed: ") + e.what();
       if (root) {
         std::ofstream(opt.output_dir / "summary.json") << sum.to_json();
