@@ -5,6 +5,7 @@
 #include <variant>
 
 #include "meniscus/element/shape.hpp"
+#include "meniscus/solver/boundary_cells.hpp"
 
 namespace meniscus {
 namespace {
@@ -37,8 +38,8 @@ inline Voigt6 strain_at(const double* b, const double* ue, double ez) {
 }
 
 template <class M, int D>
-void update_block(Model& m, int block_index, Block& blk, MaterialPoints<M>& mp, double dt, double b1,
-                  MechanicsSums& s) {
+void update_block(Model& m, int block_index, Block& blk, MaterialPoints<M>& mp, CellRange cells, double dt,
+                  double b1, MechanicsSums& s) {
   constexpr int n = shape::Reference<D>::nodes;
   static const GaussShape<D> gauss;
   const ElementGeometry& g = blk.geometry;
@@ -62,7 +63,7 @@ void update_block(Model& m, int block_index, Block& blk, MaterialPoints<M>& mp, 
   double sum_hourglass_energy = s.hourglass_energy, sum_gps_force = s.gps_force, sum_gps_stiffness = s.gps_stiffness;
   int max_iterations = s.max_iterations;
 
-  for (int c = 0; c < g.cells; ++c) {
+  for (int c = cells.begin; c < cells.end; ++c) {
     const std::int32_t* conn = &blk.cells_to_nodes[static_cast<std::size_t>(c) * n];
     double ue[n * 3], ve[n * 3], Te[n];
     bool all_liquid = true;
@@ -213,13 +214,17 @@ void for_each_block(Model& m, Fn&& fn) {
 
 }  // namespace
 
-void compute_internal_forces(Model& m, double dt, double b1, MechanicsSums& s) {
+void compute_internal_forces(Model& m, double dt, double b1, MechanicsSums& s, CellSubset subset) {
   for_each_block(m, [&](int bi, Block& b, auto& mp) {
     using M = typename std::decay_t<decltype(mp)>::model_type;
-    if (m.dim == 2)
-      update_block<M, 2>(m, bi, b, mp, dt, b1, s);
-    else
-      update_block<M, 3>(m, bi, b, mp, dt, b1, s);
+    const CellRange whole{0, b.num_cells()};
+    // One call per run of cells: the sums carry on, and a later run's limit replaces the block's only if lower.
+    for (const CellRange& cells : cells_of(b, subset, whole)) {
+      if (m.dim == 2)
+        update_block<M, 2>(m, bi, b, mp, cells, dt, b1, s);
+      else
+        update_block<M, 3>(m, bi, b, mp, cells, dt, b1, s);
+    }
   });
 }
 

@@ -73,32 +73,42 @@ Halo::Halo(const Communicator& comm, std::span<const std::int64_t> local_to_glob
   }
   send_.resize(neighbours_.size());
   recv_.resize(neighbours_.size());
-  requests_.reserve(2 * neighbours_.size());
   for (std::size_t k = 0; k < neighbours_.size(); ++k) {
-    send_[k].reserve(neighbours_[k].nodes.size() * 3);
-    recv_[k].reserve(neighbours_[k].nodes.size() * 3);
+    send_[k].assign(neighbours_[k].nodes.size() * max_components, 0.0);
+    recv_[k].assign(neighbours_[k].nodes.size() * max_components, 0.0);
+  }
+  requests_.assign(2 * neighbours_.size(), MPI_REQUEST_NULL);
+}
+
+void Halo::begin(const std::vector<double>& field, int comps) {
+  if (neighbours_.empty()) return;
+  if (in_flight_ != 0 || comps < 1 || comps > max_components)
+    throw std::logic_error("Halo::begin: an exchange is already in flight, or " + std::to_string(comps) +
+                           " components exceed the buffers");
+  in_flight_ = comps;
+  const std::size_t nn = neighbours_.size();
+  // Receives first, so a neighbour's early send finds its buffer posted.
+  for (std::size_t k = 0; k < nn; ++k) {
+    const int count = static_cast<int>(neighbours_[k].nodes.size()) * comps;
+    MPI_Irecv(recv_[k].data(), count, MPI_DOUBLE, neighbours_[k].rank, 7, comm_, &requests_[k]);
+  }
+  for (std::size_t k = 0; k < nn; ++k) {
+    const Neighbour& nb = neighbours_[k];
+    double* out = send_[k].data();
+    for (std::size_t j = 0; j < nb.nodes.size(); ++j)
+      for (int c = 0; c < comps; ++c) out[j * comps + c] = field[static_cast<std::size_t>(nb.nodes[j]) * comps + c];
+    MPI_Isend(out, static_cast<int>(nb.nodes.size()) * comps, MPI_DOUBLE, nb.rank, 7, comm_, &requests_[nn + k]);
   }
 }
 
-void Halo::sum(std::vector<double>& field, int comps) const {
+void Halo::finish(std::vector<double>& field, int comps) {
   if (neighbours_.empty()) return;
-  std::vector<MPI_Request>& req = requests_;  // kept between calls: no allocation in the step
-  req.clear();
-  for (std::size_t k = 0; k < neighbours_.size(); ++k) {
-    const Neighbour& nb = neighbours_[k];
-    recv_[k].resize(nb.nodes.size() * comps);
-    send_[k].resize(nb.nodes.size() * comps);
-    req.emplace_back();
-    MPI_Irecv(recv_[k].data(), static_cast<int>(recv_[k].size()), MPI_DOUBLE, nb.rank, 7, comm_, &req.back());
-  }
-  for (std::size_t k = 0; k < neighbours_.size(); ++k) {
-    const Neighbour& nb = neighbours_[k];
-    for (std::size_t j = 0; j < nb.nodes.size(); ++j)
-      for (int c = 0; c < comps; ++c) send_[k][j * comps + c] = field[static_cast<std::size_t>(nb.nodes[j]) * comps + c];
-    req.emplace_back();
-    MPI_Isend(send_[k].data(), static_cast<int>(send_[k].size()), MPI_DOUBLE, nb.rank, 7, comm_, &req.back());
-  }
-  MPI_Waitall(static_cast<int>(req.size()), req.data(), MPI_STATUSES_IGNORE);
+  if (in_flight_ != comps)
+    throw std::logic_error("Halo::finish: no exchange of " + std::to_string(comps) + " components was begun");
+  const std::size_t nn = neighbours_.size();
+  // The totals need only the receives; the sends are waited for afterwards (their buffers are reused by the
+  // next begin), so a rank does not stall on a neighbour that has not reached its finish yet.
+  MPI_Waitall(static_cast<int>(nn), requests_.data(), MPI_STATUSES_IGNORE);
   for (std::size_t s = 0; s < shared_nodes_.size(); ++s) {
     const std::size_t base = static_cast<std::size_t>(shared_nodes_[s]) * comps;
     for (int c = 0; c < comps; ++c) {
@@ -108,6 +118,8 @@ void Halo::sum(std::vector<double>& field, int comps) const {
       field[base + c] = total;
     }
   }
+  MPI_Waitall(static_cast<int>(nn), requests_.data() + nn, MPI_STATUSES_IGNORE);
+  in_flight_ = 0;
 }
 
 Mesh distribute_mesh(const Mesh& global, const Communicator& comm, Distribution& dist) {

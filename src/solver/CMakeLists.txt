@@ -2,6 +2,7 @@
 # mechanics/ kernels are compiled here because they operate on the solver's Model.
 add_library(meniscus_solver STATIC
   build_model.cpp
+  boundary_cells.cpp
   simulation.cpp
   run.cpp
   checkpoint.cpp

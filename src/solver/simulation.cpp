@@ -10,6 +10,7 @@
 #include "meniscus/contact/mold_contact.hpp"
 #include "meniscus/mechanics/mass_scaling.hpp"
 #include "meniscus/parallel/distribution.hpp"
+#include "meniscus/solver/boundary_cells.hpp"
 #include "meniscus/thermal/heat_conduction.hpp"
 
 namespace meniscus {
@@ -18,10 +19,11 @@ Simulation::Simulation(const Deck& deck, const Mesh& mesh, const Communicator& c
     : deck_(deck),
       mesh_(mesh),
       comm_(comm),
-      local_mesh_(distribute_mesh(mesh, comm, dist_)),
+      local_mesh_(order_boundary_cells_first(distribute_mesh(mesh, comm, dist_), dist_)),
       model_(build_model(deck, local_mesh_)) {
   Model& m = model_;
   m.node_owned = dist_.node_owned;
+  split_boundary_cells(m, dist_.halo.shared_nodes());
   // Lumped capacity and mass at shared nodes are sums over every rank's cells.
   dist_.halo.sum(m.capacity, 1);
   dist_.halo.sum(m.mass_physical, 1);
@@ -251,9 +253,14 @@ void Simulation::advance_temperatures(double dt) {
   const double h = dt / nsub;
   for (int k = 0; k < nsub; ++k) {
     const double t0 = time_ + k * h;
-    compute_heat_flow(m, t0);
-    for (const MoldContact& c : contacts_) c.add_heat(m, t0, m.heat);  // gap conductance, eq. 28
-    dist_.halo.sum(m.heat, 1);
+    // Surface and gap heat (eq. 28) first, then the cells touching shared nodes, whose partials are exchanged
+    // while the interior cells conduct: every node gets its flows in the same order on any rank count.
+    compute_surface_heat(m, t0);
+    for (const MoldContact& c : contacts_) c.add_heat(m, t0, m.heat);
+    add_conduction(m, CellSubset::boundary);
+    dist_.halo.begin(m.heat, 1);
+    add_conduction(m, CellSubset::interior);
+    dist_.halo.finish(m.heat, 1);
     boundary_heat_step_ += advance_enthalpy(m, h, k + 1 == nsub ? time_ + dt : t0 + h);
   }
   thermal_substeps_ += nsub;
@@ -443,10 +450,14 @@ void Simulation::step(double t_land) {
   advance_temperatures(dt);
   std::fill(m.f.begin(), m.f.end(), 0.0);
   sums_ = MechanicsSums{};
-  compute_internal_forces(m, dt, tc.bulk_viscosity, sums_);
+  // Loads and contact first, then the boundary cells; the shared nodes' partials travel while the interior
+  // cells are updated (as in advance_temperatures).
   add_external_loads(time_ + dt);
   for (MoldContact& c : contacts_) c.add_forces(m, time_ + dt, dt, m.f);
-  dist_.halo.sum(m.f, 3);
+  compute_internal_forces(m, dt, tc.bulk_viscosity, sums_, CellSubset::boundary);
+  dist_.halo.begin(m.f, 3);
+  compute_internal_forces(m, dt, tc.bulk_viscosity, sums_, CellSubset::interior);
+  dist_.halo.finish(m.f, 3);
   reduce_step_sums(ke_local, owned_enthalpy(), boundary_heat_step_);
   if (any_failed_) {
     std::string text = "no cell";

@@ -3,18 +3,19 @@
 
 #include <algorithm>
 
+#include "meniscus/solver/boundary_cells.hpp"
+
 namespace meniscus {
 namespace {
 
 template <int N>
-void conduct_block(const Block& b, const ThermalMaterial& mat, const double* T, double* Q) {
-  const int nc = b.geometry.cells;
-  const std::int32_t* conn = b.cells_to_nodes.data();
+void conduct_block(const Block& b, CellRange cells, const ThermalMaterial& mat, const double* T, double* Q) {
+  const std::int32_t* conn = b.cells_to_nodes.data() + static_cast<std::size_t>(cells.begin) * N;
   // Q_a = −k Σ_b G_ab T_b = k Σ_{b≠a} c_ab (T_b − T_a) with the pair conductances c_ab = −G_ab (element_geometry.hpp):
   // N(N−1)/2 stored numbers per cell instead of N², and each pair's flow enters its two nodes with opposite signs.
   constexpr int npairs = N * (N - 1) / 2;
-  const double* C = b.geometry.conduction.data();
-  for (int c = 0; c < nc; ++c, conn += N, C += npairs) {
+  const double* C = b.geometry.conduction.data() + static_cast<std::size_t>(cells.begin) * npairs;
+  for (int c = cells.begin; c < cells.end; ++c, conn += N, C += npairs) {
     double Te[N], Tm = 0.0;
     for (int a = 0; a < N; ++a) {
       Te[a] = T[conn[a]];
@@ -35,15 +36,8 @@ void conduct_block(const Block& b, const ThermalMaterial& mat, const double* T, 
 
 }  // namespace
 
-void compute_heat_flow(Model& m, double t) {
+void compute_surface_heat(Model& m, double t) {
   std::fill(m.heat.begin(), m.heat.end(), 0.0);
-  for (const Block& b : m.blocks) {
-    const ThermalMaterial& mat = m.thermal_materials[b.thermal_material];
-    if (b.geometry.nodes == 4)
-      conduct_block<4>(b, mat, m.T.data(), m.heat.data());
-    else
-      conduct_block<8>(b, mat, m.T.data(), m.heat.data());
-  }
   for (const SurfaceHeat& s : m.surface_heat) {
     if (s.kind == ThermalBcKind::flux) {
       const double q = s.value(t);
@@ -55,6 +49,24 @@ void compute_heat_flow(Model& m, double t) {
       }
     }
   }
+}
+
+void add_conduction(Model& m, CellSubset subset) {
+  for (const Block& b : m.blocks) {
+    const ThermalMaterial& mat = m.thermal_materials[b.thermal_material];
+    const CellRange whole{0, b.num_cells()};
+    for (const CellRange& cells : cells_of(b, subset, whole)) {
+      if (b.geometry.nodes == 4)
+        conduct_block<4>(b, cells, mat, m.T.data(), m.heat.data());
+      else
+        conduct_block<8>(b, cells, mat, m.T.data(), m.heat.data());
+    }
+  }
+}
+
+void compute_heat_flow(Model& m, double t) {
+  compute_surface_heat(m, t);
+  add_conduction(m, CellSubset::all);
 }
 
 double advance_enthalpy(Model& m, double dt, double t_new) {

@@ -30,8 +30,11 @@ struct MechanicsSums {
   PointInput failed_input;
 };
 
-/// Updates every block at the current u, T (t_{n+1}) and adds −f_int into model.f (which the caller zeroes).
-void compute_internal_forces(Model& model, double dt, double bulk_viscosity, MechanicsSums& sums);
+/// Updates every block's cells of `subset` at the current u, T (t_{n+1}) and adds −f_int into model.f (which
+/// the caller zeroes). The boundary and interior passes together do what one `all` pass does, `sums` running
+/// on across them; each node receives its cells' forces in cell order, boundary cells first.
+void compute_internal_forces(Model& model, double dt, double bulk_viscosity, MechanicsSums& sums,
+                             CellSubset subset = CellSubset::all);
 
 /// Sets every material point stress-free at the current displacement and temperature (used at t = 0).
 void make_all_stress_free(Model& model);

@@ -45,6 +45,15 @@ struct MaterialPoints {
 };
 using BlockMaterial = std::variant<MaterialPoints<ElasticPlastic>, MaterialPoints<Steel>>;
 
+/// Consecutive cells [begin, end) of a block.
+struct CellRange {
+  int begin = 0, end = 0;
+};
+
+/// Which cells of every block a kernel pass covers. Boundary cells touch a node that another rank shares; they
+/// are computed first so the halo exchange of those nodes can run while the interior cells are computed.
+enum class CellSubset { all, boundary, interior };
+
 struct Block {
   std::string name;
   Integration integration = Integration::reduced;
@@ -65,6 +74,11 @@ struct Block {
   std::vector<double> lame_mu;         ///< tangent μ, Pa
   std::vector<double> scaled_density;  ///< mechanical density after mass scaling, kg/m³
   std::vector<std::uint8_t> liquid;    ///< 1 when the cell was skipped as fully liquid
+
+  // The cells split for overlapping the halo exchange (set once after the domain decomposition; in cell order,
+  // together covering every cell once). On a rank without neighbours every cell is interior.
+  std::vector<CellRange> boundary_cells;  ///< runs of cells touching a shared node
+  std::vector<CellRange> interior_cells;  ///< runs of the other cells
 
   int num_cells() const { return geometry.cells; }
 };

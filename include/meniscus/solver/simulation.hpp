@@ -4,8 +4,9 @@
 // One step, as a short list of named kernels:
 //   choose_step → apply_kinematic_bcs → kick_and_drift (v^{n+½} = v^{n−½} + ½(Δt^{n−½}+Δt^{n+½}) a^n,
 //   u^{n+1} = u^n + Δt v^{n+½}, in one pass) → advance_temperatures (forward Euler, sub-stepped) →
-//   compute_internal_forces (material update at u^{n+1}, T^{n+1}) → add_external_loads →
-//   compute_accelerations (a = f/m, ties, out-of-plane DOF) → audit_energy → commit.
+//   add_external_loads → compute_internal_forces (material update at u^{n+1}, T^{n+1}; boundary cells, then the
+//   interior ones while the halo exchange of shared nodes is in flight) → compute_accelerations (a = f/m, ties,
+//   out-of-plane DOF) → audit_energy → commit.
 // Temperatures and displacements advance in the same increment without iteration; the gap and the thermal
 // strain couple them through the state of the previous increment.
 #pragma once

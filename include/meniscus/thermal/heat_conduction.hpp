@@ -20,8 +20,15 @@ struct StableStep {
   int cell = -1;  ///< local cell index in the block
 };
 
-/// Fills model.heat with the conduction and surface heat flows at the current temperatures, time `t`.
+/// Fills model.heat with the conduction and surface heat flows at the current temperatures, time `t`:
+/// compute_surface_heat, then add_conduction of every cell.
 void compute_heat_flow(Model& model, double t);
+
+/// Sets model.heat to the surface flows (flux, convection) at time `t`, zero at the other nodes.
+void compute_surface_heat(Model& model, double t);
+
+/// Adds the conduction flows of every block's cells in `subset` into model.heat, in cell order.
+void add_conduction(Model& model, CellSubset subset = CellSubset::all);
 
 /// H += Δt Q/C, T = T(H), then prescribed temperatures at t_new. Returns the heat that entered through the
 /// boundary in this step, J (surface flows plus the reactions of prescribed temperatures).
