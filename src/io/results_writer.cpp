@@ -109,13 +109,22 @@ ResultsWriter::ResultsWriter(const std::filesystem::path& dir, const Mesh& mesh,
     : dir_(dir), comm_(comm), kind_(mesh.kind), local_nodes_(mesh.num_nodes()), local_cells_(mesh.num_cells()) {
   nodes_ = resolve(partition.nodes, mesh.num_nodes(), comm_);
   cells_ = resolve(partition.cells, mesh.num_cells(), comm_);
-  if (nodes_.count > mesh.num_nodes() || cells_.count > mesh.num_cells())
+  if (partition.mesh_is_global) {
+    global_mesh_ = true;
+    node_offset_ = nodes_.first;
+    cell_offset_ = cells_.first;
+    if (!partition.global_node_ids.empty())
+      throw std::invalid_argument("results: a global mesh is already in global numbering (no global_node_ids)");
+  }
+  if (node_offset_ + nodes_.count > mesh.num_nodes() || cell_offset_ + cells_.count > mesh.num_cells())
     throw std::invalid_argument("results: the partition asks for more rows than the mesh has");
   if (!partition.global_node_ids.empty() && static_cast<int>(partition.global_node_ids.size()) != mesh.num_nodes())
     throw std::invalid_argument("results: global_node_ids must have one entry per mesh node");
   // Exact in a double below 2^53 rows; the Communicator offers only double reductions.
   global_nodes_ = static_cast<std::int64_t>(comm_.sum(static_cast<double>(nodes_.count)));
   global_cells_ = static_cast<std::int64_t>(comm_.sum(static_cast<double>(cells_.count)));
+  if (partition.mesh_is_global && (global_nodes_ != mesh.num_nodes() || global_cells_ != mesh.num_cells()))
+    throw std::invalid_argument("results: the ranks' slabs do not cover the global mesh");
 
   if (comm_.is_root()) std::filesystem::create_directories(dir_);
   comm_.barrier();
@@ -143,21 +152,27 @@ void ResultsWriter::write_mesh(const Mesh& mesh, std::span<const std::int64_t> g
   const Handle g(check(H5Gcreate2(file_, "mesh", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "mesh"));
   const int npc = nodes_per_cell(mesh.kind);
 
-  write_rows(g, "coordinates", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, mesh.coordinates.data(), global_nodes_, nodes_,
-             3, transfer_);
-  write_rows(g, "node_source_id", H5T_STD_I64LE, H5T_NATIVE_INT64, mesh.node_source_ids.data(), global_nodes_,
-             nodes_, 1, transfer_);
+  // The slab's rows of this rank's mesh start at node_offset_ (non-zero only for a global mesh).
+  write_rows(g, "coordinates", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, mesh.coordinates.data() + 3 * node_offset_,
+             global_nodes_, nodes_, 3, transfer_);
+  write_rows(g, "node_source_id", H5T_STD_I64LE, H5T_NATIVE_INT64, mesh.node_source_ids.data() + node_offset_,
+             global_nodes_, nodes_, 1, transfer_);
 
+  // A local mesh numbers its slab's nodes from nodes_.first (or through global_node_ids); a global mesh is
+  // already in global numbering.
+  const std::int64_t node_shift = global_mesh_ ? 0 : nodes_.first;
   std::vector<std::int64_t> connectivity, source_ids;
   std::vector<std::int32_t> block_ids;
   connectivity.reserve(static_cast<std::size_t>(cells_.count * npc));
+  std::int64_t row = 0;  // cell row of this rank's mesh (blocks concatenated)
   for (std::size_t b = 0; b < mesh.blocks.size(); ++b) {
     const auto& block = mesh.blocks[b];
-    for (int c = 0; c < block.num_cells(mesh.kind); ++c) {
+    for (int c = 0; c < block.num_cells(mesh.kind); ++c, ++row) {
+      if (row < cell_offset_) continue;
       if (static_cast<std::int64_t>(block_ids.size()) == cells_.count) break;
       for (int a = 0; a < npc; ++a) {
         const std::int32_t local = block.cells_to_nodes[c * npc + a];
-        connectivity.push_back(global_node_ids.empty() ? nodes_.first + local : global_node_ids[local]);
+        connectivity.push_back(global_node_ids.empty() ? node_shift + local : global_node_ids[local]);
       }
       source_ids.push_back(c < static_cast<int>(block.source_ids.size()) ? block.source_ids[c] : -1);
       block_ids.push_back(static_cast<std::int32_t>(b));
@@ -188,14 +203,19 @@ void ResultsWriter::write_step(double time, std::span<const FieldView> node_fiel
   const Handle g(check(H5Gcreate2(file_, step.group.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
                        step.group.c_str()));
   write_scalar_attribute(g, "time", time);
+  // A field of every mesh row holds the slab from the slab's offset; a field of the slab's rows from row 0.
+  auto first_value = [](const FieldView& f, std::int64_t slab_rows, std::int64_t offset) {
+    const bool whole = static_cast<std::int64_t>(f.values.size()) != slab_rows * f.components;
+    return f.values.data() + (whole ? offset * f.components : 0);
+  };
   for (const auto& f : node_fields) {
-    write_rows(g, std::string(f.name), H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, f.values.data(), global_nodes_, nodes_,
-               f.components, transfer_);
+    write_rows(g, std::string(f.name), H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, first_value(f, nodes_.count, node_offset_),
+               global_nodes_, nodes_, f.components, transfer_);
     step.fields.push_back({std::string(f.name), f.components, false});
   }
   for (const auto& f : cell_fields) {
-    write_rows(g, std::string(f.name), H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, f.values.data(), global_cells_, cells_,
-               f.components, transfer_);
+    write_rows(g, std::string(f.name), H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, first_value(f, cells_.count, cell_offset_),
+               global_cells_, cells_, f.components, transfer_);
     step.fields.push_back({std::string(f.name), f.components, true});
   }
   check_status(H5Fflush(file_, H5F_SCOPE_GLOBAL), "H5Fflush");

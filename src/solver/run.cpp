@@ -47,47 +47,38 @@ bool wants(const OutputConfig& out, std::string_view name) {
   return std::find(out.fields.begin(), out.fields.end(), name) != out.fields.end();
 }
 
-/// The fields of one output, owned here so that the views stay valid while written.
+/// The fields of one output, owned here so that the views stay valid while written. Each rank keeps its block
+/// of every field (Simulation::output_*_field) and writes it as its slab of results.h5. Probes sample whole
+/// fields on rank 0, so with probes every field is also gathered there (probe_nodes / probe_cells).
 struct OutputFields {
-  std::vector<double> temperature, displacement, stress, eqps, liquid_fraction, active_law, velocity, mass_scaling, gap,
-      contact_pressure;
-  std::vector<FieldView> nodes, cells;
+  struct Field {
+    const char* name;
+    int components;
+    bool on_cells;
+    std::vector<double> block, whole;  ///< this rank's block; the whole field on rank 0 (probes only)
+  };
+  std::vector<Field> fields;
+  std::vector<FieldView> nodes, cells, probe_nodes, probe_cells;
 
-  /// Gathers every field to rank 0 in global numbering (other ranks keep empty fields: rank 0 writes).
-  void collect(const Simulation& sim, const OutputConfig& out) {
+  void collect(const Simulation& sim, const OutputConfig& out, bool for_probes) {
     const Model& m = sim.model();
-    nodes.clear();
-    cells.clear();
-    if (wants(out, "temperature")) {
-      temperature = sim.gather_node_field(m.T, 1);
-      nodes.push_back({"temperature", 1, temperature});
-    }
-    if (wants(out, "displacement")) {
-      displacement = sim.gather_node_field(m.u, 3);
-      nodes.push_back({"displacement", 3, displacement});
-    }
-    if (wants(out, "velocity")) {
-      velocity = sim.gather_node_field(m.v, 3);
-      nodes.push_back({"velocity", 3, velocity});
-    }
-    if (wants(out, "stress")) {
-      stress = sim.gather_cell_field(sim.cell_stress(), 6);
-      cells.push_back({"stress", 6, stress});
-    }
+    fields.clear();
+    auto add = [&](const char* name, const std::vector<double>& local, int comps, bool on_cells) {
+      Field f{name, comps, on_cells, {}, {}};
+      f.block = on_cells ? sim.output_cell_field(local, comps) : sim.output_node_field(local, comps);
+      if (for_probes)
+        f.whole = on_cells ? sim.gather_cell_field(local, comps) : sim.gather_node_field(local, comps);
+      fields.push_back(std::move(f));
+    };
+    if (wants(out, "temperature")) add("temperature", m.T, 1, false);
+    if (wants(out, "displacement")) add("displacement", m.u, 3, false);
+    if (wants(out, "velocity")) add("velocity", m.v, 3, false);
+    if (wants(out, "stress")) add("stress", sim.cell_stress(), 6, true);
     std::vector<double> e, l;
     gather_point_outputs(m, e, l);
-    if (wants(out, "equivalent_plastic_strain")) {
-      eqps = sim.gather_cell_field(e, 1);
-      cells.push_back({"equivalent_plastic_strain", 1, eqps});
-    }
-    if (wants(out, "active_law")) {
-      active_law = sim.gather_cell_field(l, 1);
-      cells.push_back({"active_law", 1, active_law});
-    }
-    if (wants(out, "liquid_fraction")) {
-      liquid_fraction = sim.gather_cell_field(sim.cell_liquid_fraction(), 1);
-      cells.push_back({"liquid_fraction", 1, liquid_fraction});
-    }
+    if (wants(out, "equivalent_plastic_strain")) add("equivalent_plastic_strain", e, 1, true);
+    if (wants(out, "active_law")) add("active_law", l, 1, true);
+    if (wants(out, "liquid_fraction")) add("liquid_fraction", sim.cell_liquid_fraction(), 1, true);
     if (wants(out, "gap") || wants(out, "contact_pressure")) {
       std::vector<double> g(m.num_nodes, 0.0), p(m.num_nodes, 0.0);
       for (const MoldContact& c : sim.contacts())
@@ -95,21 +86,19 @@ struct OutputFields {
           g[c.nodes()[k]] = c.gap()[k];
           p[c.nodes()[k]] = c.pressure()[k];
         }
-      if (wants(out, "gap")) {
-        gap = sim.gather_node_field(g, 1);
-        nodes.push_back({"gap", 1, gap});
-      }
-      if (wants(out, "contact_pressure")) {
-        contact_pressure = sim.gather_node_field(p, 1);
-        nodes.push_back({"contact_pressure", 1, contact_pressure});
-      }
+      if (wants(out, "gap")) add("gap", g, 1, false);
+      if (wants(out, "contact_pressure")) add("contact_pressure", p, 1, false);
     }
     if (wants(out, "mass_scaling")) {
       std::vector<double> ms(m.num_cells, 1.0);
       for (const Block& b : m.blocks)
         for (int c = 0; c < b.num_cells(); ++c) ms[b.first_cell + c] = b.scaled_density[c] / b.density;
-      mass_scaling = sim.gather_cell_field(ms, 1);
-      cells.push_back({"mass_scaling", 1, mass_scaling});
+      add("mass_scaling", ms, 1, true);
+    }
+    nodes.clear(), cells.clear(), probe_nodes.clear(), probe_cells.clear();
+    for (const Field& f : fields) {
+      (f.on_cells ? cells : nodes).push_back({f.name, f.components, f.block});
+      (f.on_cells ? probe_cells : probe_nodes).push_back({f.name, f.components, f.whole});
     }
   }
 };
@@ -154,16 +143,20 @@ RunSummary Simulation::run(const RunOptions& opt) {
   std::optional<ResultsWriter> writer;
   std::optional<LineProbes> probes;
   if (!opt.output_dir.empty()) {
-    writer.emplace(opt.output_dir, mesh_, comm_);
+    // Each rank writes its block of rows of the global mesh and of every field (no gather to rank 0).
+    plan_output();
+    const RowBlock n = output_node_block(), c = output_cell_block();
+    writer.emplace(opt.output_dir, mesh_, comm_,
+                   OutputPartition{{n.first, n.count}, {c.first, c.count}, {}, /*mesh_is_global=*/true});
     if (!deck_.output.probes.empty()) probes.emplace(mesh_, deck_.output.probes);
   }
   OutputFields fields;
   int output_index = 0;
   auto write_output = [&]() {
     if (!writer) return;
-    fields.collect(*this, deck_.output);
+    fields.collect(*this, deck_.output, probes.has_value());
     writer->write_step(time_, fields.nodes, fields.cells);
-    if (probes && root) probes->write(opt.output_dir, output_index, time_, fields.nodes, fields.cells);
+    if (probes && root) probes->write(opt.output_dir, output_index, time_, fields.probe_nodes, fields.probe_cells);
     ++output_index;
   };
   // "The last good state" for a failure, refreshed every 100 steps: only the fields the output reads change

@@ -526,6 +526,22 @@ std::string Simulation::locate_fastest_node() const {
   return describe_node(best);
 }
 
+void Simulation::plan_output() {
+  // Owned nodes carry their global id; a ghost copy (−1) is written by its owner.
+  std::vector<std::int64_t> ids(dist_.node_global.size(), -1);
+  for (int i : dist_.owned_nodes) ids[i] = dist_.node_global[i];
+  node_rows_ = RowRedistribution(comm_, ids, mesh_.num_nodes());
+  cell_rows_ = RowRedistribution(comm_, dist_.cell_global, mesh_.num_cells());
+}
+
+std::vector<double> Simulation::output_node_field(const std::vector<double>& local, int comps) const {
+  return node_rows_.move<double>(local, comps);
+}
+
+std::vector<double> Simulation::output_cell_field(const std::vector<double>& local, int comps) const {
+  return cell_rows_.move<double>(local, comps);
+}
+
 std::vector<double> Simulation::gather_node_field(const std::vector<double>& local, int comps) const {
   std::vector<double> rows;
   std::vector<std::int64_t> ids;

@@ -249,5 +249,45 @@ TEST(ResultsWriter, PartitionedSlabsMatchSerial) {
   for (int i = 0; i < N; ++i) EXPECT_EQ(ids[i], static_cast<double>(g.node_source_ids[i]));
 }
 
+// A parallel run's layout: every rank holds the global mesh and writes its block of rows of it
+// (mesh_is_global); a field is either the rank's block or the whole field (the writer takes the block's rows).
+TEST(ResultsWriter, GlobalMeshBlocksMatchSerial) {
+  const auto comm = Communicator::world();
+  const int r = comm.rank(), size = comm.size();
+  const Mesh g = unit_mesh("unit_square.geo", 4);
+  const int N = g.num_nodes(), E = g.num_cells();
+  const int n0 = r * N / size, n1 = (r + 1) * N / size, e0 = r * E / size, e1 = (r + 1) * E / size;
+  const StepData whole = step_data(g, 3.5);
+  const std::vector<double> t_block(whole.temperature.begin() + n0, whole.temperature.begin() + n1);
+  const std::vector<double> s_block(whole.stress.begin() + 6 * e0, whole.stress.begin() + 6 * e1);
+
+  const auto dir = fresh_dir("global_mesh", comm);
+  OutputPartition part{{n0, n1 - n0}, {e0, e1 - e0}, {}, true};
+  {
+    ResultsWriter w(dir, g, comm, part);
+    const FieldView nodes[] = {{"temperature", 1, t_block}, {"displacement", 3, whole.displacement}};
+    const FieldView cells[] = {{"stress", 6, s_block}, {"liquid_fraction", 1, whole.liquid}};
+    w.write_step(1.0, nodes, cells);
+    w.close();
+  }
+  comm.barrier();
+  const std::vector<std::int64_t> ids(static_cast<std::size_t>(N), 0);
+  EXPECT_THROW(ResultsWriter(fresh_dir("global_mesh_ids", comm), g, comm,
+                             OutputPartition{part.nodes, part.cells, ids, true}),
+               std::invalid_argument);
+  if (!comm.is_root()) return;
+  const auto h5 = dir / "results.h5";
+  EXPECT_EQ(read_dataset(h5, "/mesh/coordinates").values, g.coordinates);
+  EXPECT_EQ(read_dataset(h5, "/mesh/connectivity").values, connectivity_of(g));
+  const auto node_ids = read_dataset(h5, "/mesh/node_source_id").values;
+  for (int i = 0; i < N; ++i) EXPECT_EQ(node_ids[i], static_cast<double>(g.node_source_ids[i]));
+  const auto cell_ids = read_dataset(h5, "/mesh/cell_source_id").values;
+  for (int c = 0; c < E; ++c) EXPECT_EQ(cell_ids[c], static_cast<double>(g.blocks[0].source_ids[c]));
+  EXPECT_EQ(read_dataset(h5, "/steps/000000/temperature").values, whole.temperature);
+  EXPECT_EQ(read_dataset(h5, "/steps/000000/displacement").values, whole.displacement);
+  EXPECT_EQ(read_dataset(h5, "/steps/000000/stress").values, whole.stress);
+  EXPECT_EQ(read_dataset(h5, "/steps/000000/liquid_fraction").values, whole.liquid);
+}
+
 }  // namespace
 }  // namespace meniscus

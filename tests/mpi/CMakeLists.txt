@@ -12,6 +12,13 @@ meniscus_rank_test(mpi_rank_invariance_box2d ${CMAKE_CURRENT_SOURCE_DIR}/box_2d.
 meniscus_rank_test(mpi_rank_invariance_weiner_boley_2d ${PROJECT_SOURCE_DIR}/cases/weiner_boley_2d.toml
                    --set time.end=1.0 --set "output.times=[0.5,1.0]")
 
+# Block row redistribution for the output slabs, on 1 and 3 ranks.
+meniscus_add_test(NAME test_row_blocks SOURCES test_row_blocks.cpp LIBS meniscus_parallel LABELS mpi)
+add_test(NAME test_row_blocks_np3 COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 3 ${MPIEXEC_PREFLAGS}
+         $<TARGET_FILE:test_row_blocks> ${MPIEXEC_POSTFLAGS} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(test_row_blocks_np3 PROPERTIES TIMEOUT 120 LABELS "mpi" PROCESSORS 3
+                     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+
 # Overlapped halo exchange and the boundary/interior cell split, on 1 and 3 ranks.
 meniscus_add_test(NAME test_halo_overlap SOURCES test_halo_overlap.cpp LIBS meniscus_solver LABELS mpi)
 add_test(NAME test_halo_overlap_np3 COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 3 ${MPIEXEC_PREFLAGS}

@@ -29,6 +29,13 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "%s has %zu steps, %s has %zu\n", a.c_str(), steps_a.size(), b.c_str(), steps_b.size());
       return 1;
     }
+    for (const std::string& d : meniscus::list_group(a, "/mesh")) {
+      const auto x = meniscus::read_dataset(a, "/mesh/" + d), y = meniscus::read_dataset(b, "/mesh/" + d);
+      if (x.dims != y.dims || x.values != y.values) {
+        std::fprintf(stderr, "/mesh/%s differs\n", d.c_str());
+        return 1;
+      }
+    }
     double worst = 0.0;
     for (std::size_t k = 0; k < steps_a.size(); ++k) {
       const std::string& s = steps_a[k];

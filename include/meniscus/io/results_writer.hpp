@@ -10,6 +10,8 @@
 // Parallel HDF5 (MPI-IO driver, collective writes). Every rank calls every method with the same field names;
 // each writes the rows [first, first + count) of every dataset from its own arrays. By default rank 0 writes
 // all rows of its mesh and the other ranks none, which is the right thing for a replicated or serial mesh.
+// A parallel run gives every rank the global mesh and its block of rows (OutputPartition::mesh_is_global), so
+// that /mesh comes from the global arrays and the step fields are the per-rank blocks of RowRedistribution.
 #pragma once
 #include <cstdint>
 #include <filesystem>
@@ -32,10 +34,13 @@ struct RowRange {
 /// How this rank's mesh maps to the global output. A rank writes its first nodes.count nodes (owned nodes
 /// first) and its first cells.count cells. global_node_ids (one per local node, may include ghosts) renumber
 /// the connectivity; empty means local node i is global row nodes.first + i.
+/// mesh_is_global: the mesh is the whole global mesh (every rank holds it) and a rank writes its rows
+/// [first, first + count) of it; global_node_ids must then be empty, and the ranks' slabs must cover the mesh.
 struct OutputPartition {
   RowRange nodes;
   RowRange cells;
   std::span<const std::int64_t> global_node_ids;
+  bool mesh_is_global = false;
 };
 
 class ResultsWriter {
@@ -49,8 +54,8 @@ class ResultsWriter {
 
   /// Writes /steps/NNNNNN (NNNNNN = num_steps() before the call), flushes the file and rewrites results.xdmf, so
   /// that a run stopped at any point can be opened. Collective. A field holds the rows this rank writes or all
-  /// rows of its mesh (owned first); any other size, or a repeated / empty / '/'-containing name, throws
-  /// std::invalid_argument.
+  /// rows of its mesh (owned first; with a global mesh, all its rows, of which the slab is written); any other
+  /// size, or a repeated / empty / '/'-containing name, throws std::invalid_argument.
   void write_step(double time, std::span<const FieldView> node_fields, std::span<const FieldView> cell_fields);
   /// Closes results.h5 and writes results.xdmf (rank 0). Collective; idempotent.
   void close();
@@ -80,6 +85,9 @@ class ResultsWriter {
   std::int64_t local_nodes_ = 0;   ///< nodes of this rank's mesh (owned + ghosts)
   std::int64_t local_cells_ = 0;
   RowRange nodes_, cells_;         ///< this rank's slabs
+  /// Row of this rank's mesh where its slab starts: nodes_.first / cells_.first for a global mesh, else 0.
+  std::int64_t node_offset_ = 0, cell_offset_ = 0;
+  bool global_mesh_ = false;       ///< OutputPartition::mesh_is_global
   std::int64_t global_nodes_ = 0;  ///< rows of the node datasets
   std::int64_t global_cells_ = 0;  ///< rows of the cell datasets
   std::int64_t file_ = -1;      ///< HDF5 file id (hid_t; kept out of this header)

@@ -20,6 +20,7 @@
 #include "meniscus/mesh/mesh.hpp"
 #include "meniscus/parallel/communicator.hpp"
 #include "meniscus/parallel/distribution.hpp"
+#include "meniscus/parallel/row_blocks.hpp"
 #include "meniscus/solver/model.hpp"
 
 namespace meniscus {
@@ -88,7 +89,17 @@ class Simulation {
   std::vector<double> cell_liquid_fraction() const;  ///< E
   std::vector<double> cell_temperature() const;      ///< E, mean of the nodes
 
-  /// Gathers a nodal (owned rows) or cell field to rank 0 in global numbering; other ranks get an empty vector.
+  /// Builds the plans that move owned node rows and cell rows to this rank's output blocks (row_blocks.hpp).
+  /// Collective; once per run, before output_node_field / output_cell_field.
+  void plan_output();
+  /// This rank's block (output_node_block / output_cell_block) of a nodal (owned rows) or cell field, in global
+  /// numbering: its slab of results.h5. Collective.
+  std::vector<double> output_node_field(const std::vector<double>& local, int components) const;
+  std::vector<double> output_cell_field(const std::vector<double>& local, int components) const;
+  RowBlock output_node_block() const { return node_rows_.block(); }
+  RowBlock output_cell_block() const { return cell_rows_.block(); }
+  /// Gathers a nodal (owned rows) or cell field to rank 0 in global numbering (probes need whole fields); other
+  /// ranks get an empty vector.
   std::vector<double> gather_node_field(const std::vector<double>& local, int components) const;
   std::vector<double> gather_cell_field(const std::vector<double>& local, int components) const;
 
@@ -124,6 +135,7 @@ class Simulation {
   const Mesh& mesh_;  ///< the global mesh (every rank reads it whole)
   Communicator comm_;
   Distribution dist_;
+  RowRedistribution node_rows_, cell_rows_;  ///< owned nodes / cells → output blocks (plan_output)
   Mesh local_mesh_;   ///< this rank's cells and their nodes
   Model model_;       ///< built on local_mesh_
   std::vector<MoldContact> contacts_;  ///< one per [[contact]]
