@@ -2,10 +2,10 @@
 // Billet shell slice (Koric, Hibbeler & Thomas 2009, sec. 5 and Figure 6; steel-properties.md §6.3): a 2D
 // transverse slice of the strand near the mold wall of a square billet with a rounded corner. Units: METRES.
 //
-// The domain is one quarter of the section (two octants, mirror images about the diagonal x = y), so that both
-// symmetry planes are coordinate planes (fixed x on x = 0, fixed y on y = 0); the diagonal symmetry of the result
-// is then a check rather than a constraint. Each octant has about the paper's 7686 cells at the defaults.
-//
+// The domain is one octant (octant = 1, the default: y ≥ x, with the diagonal x = y as a mirror plane of any
+// orientation, `type = "symmetry"` in the deck) or one quarter (octant = 0: both octants, mirror images about
+// the diagonal, whose second symmetry plane y = 0 is a coordinate plane). The octant has about the paper's 7686
+// cells at the defaults; the quarter doubles that and turns the diagonal symmetry into a check.
 //      y                 mold_side (outer, y = a and x = a, corner radius r)
 //      ^   sym_x ┌──────────────────────────╮
 //      |         │  top arm   │ corner half  ╲
@@ -19,12 +19,14 @@
 // radius W; behind the mold corner the cells fan in towards that arc (2.5 times narrower at the liquid side).
 //
 // Parameters: a half width (0.06), r corner radius (0.004), W slice thickness (0.02), h_mold (0.25e-3),
-// h_liquid (0.6e-3), h_t perimeter cell length (0.4e-3).
+// h_liquid (0.6e-3), h_t perimeter cell length (0.4e-3), octant (1: octant, 0: quarter).
 // Groups: "strand" (cells); "mold_side" (outer surface), "liquid_side" (inner surface, ferrostatic load),
-// "sym_x" (x = 0), "sym_y" (y = 0).
+// "sym_x" (x = 0), "sym_2" (the second symmetry plane: the diagonal x = y of the octant, normal (1, −1), or
+// y = 0 of the quarter, normal (0, 1)).
 DefineConstant[ a = {0.06, Name "Parameters/a"}, r = {0.004, Name "Parameters/r"},
                 W = {0.02, Name "Parameters/W"}, h_mold = {0.25e-3, Name "Parameters/h_mold"},
-                h_liquid = {0.6e-3, Name "Parameters/h_liquid"}, h_t = {0.4e-3, Name "Parameters/h_t"} ];
+                h_liquid = {0.6e-3, Name "Parameters/h_liquid"}, h_t = {0.4e-3, Name "Parameters/h_t"},
+                octant = {1, Choices {0, 1}, Name "Parameters/octant"} ];
 
 // Geometric grading: W = (h_liquid q − h_mold)/(q − 1) gives q; n cells take the size from h_mold to h_liquid.
 q = (W - h_mold) / (W - h_liquid);
@@ -81,19 +83,29 @@ Curve Loop(1) = {1, 11, -2, -10};        // top arm
 Plane Surface(1) = {1};
 Curve Loop(2) = {2, 14, -3, -13, -12};   // top corner half: corners 3, 4, 9, 7
 Plane Surface(2) = {2};
-Curve Loop(3) = {-4, 20, 5, -21};        // right arm
-Plane Surface(3) = {3};
-Curve Loop(4) = {-5, 22, 23, 3, -24};    // right corner half: corners 14, 13, 7, 9
-Plane Surface(4) = {4};
+If (octant == 0)
+  Curve Loop(3) = {-4, 20, 5, -21};        // right arm
+  Plane Surface(3) = {3};
+  Curve Loop(4) = {-5, 22, 23, 3, -24};    // right corner half: corners 14, 13, 7, 9
+  Plane Surface(4) = {4};
+EndIf
 
 Transfinite Surface{1};
 Transfinite Surface{2} = {3, 4, 9, 7};
-Transfinite Surface{3};
-Transfinite Surface{4} = {14, 13, 7, 9};
-Recombine Surface{1, 2, 3, 4};
-
-Physical Surface("strand") = {1, 2, 3, 4};
-Physical Curve("mold_side") = {10, 12, 13, 20, 22, 23};
-Physical Curve("liquid_side") = {11, 14, 21, 24};
-Physical Curve("sym_x") = {1};
-Physical Curve("sym_y") = {4};
+Recombine Surface{1, 2};
+If (octant == 0)
+  Transfinite Surface{3};
+  Transfinite Surface{4} = {14, 13, 7, 9};
+  Recombine Surface{3, 4};
+  Physical Surface("strand") = {1, 2, 3, 4};
+  Physical Curve("mold_side") = {10, 12, 13, 20, 22, 23};
+  Physical Curve("liquid_side") = {11, 14, 21, 24};
+  Physical Curve("sym_x") = {1};
+  Physical Curve("sym_2") = {4};
+Else
+  Physical Surface("strand") = {1, 2};
+  Physical Curve("mold_side") = {10, 12, 13};
+  Physical Curve("liquid_side") = {11, 14};
+  Physical Curve("sym_x") = {1};
+  Physical Curve("sym_2") = {3};
+EndIf

@@ -46,21 +46,32 @@ def main():
     names = sorted(h5["/steps"].keys())
     steps = [(float(h5["/steps"][n].attrs["time"]), h5["/steps"][n]) for n in names]
     x, y = X[:, 0], X[:, 1]
-    tri = mtri.Triangulation(1e3 * x, 1e3 * y, np.vstack([conn[:, [0, 1, 2]], conn[:, [0, 2, 3]]]))
+    octant = bool(np.all(y >= x - 1e-9))  # cases/billet.toml: y >= x; the quarter has both octants
+    quads = np.vstack([conn[:, [0, 1, 2]], conn[:, [0, 2, 3]]])
+    if octant:  # draw the quarter: the octant and its mirror image about x = y
+        n = len(x)
+        tri = mtri.Triangulation(1e3 * np.concatenate([x, y]), 1e3 * np.concatenate([y, x]),
+                                 np.vstack([quads, quads[:, ::-1] + n]))
+    else:
+        tri = mtri.Triangulation(1e3 * x, 1e3 * y, quads)
     t_end, last = steps[-1]
 
     # Contours at the end: nodal T, cell σy (each quad's two triangles carry its value).
     T = last["temperature"][:]
     syy = 1e-6 * last["stress"][:, 1]
-    for name, label, kw in (("temperature", "T (°C)", dict(C=T, cmap="inferno")),
-                            ("stress_y", "σy (MPa)", dict(facecolors=np.concatenate([syy, syy]), cmap="RdBu_r"))):
+    sxx = 1e-6 * last["stress"][:, 0]
+    # The mirror image of σy is σx (x and y swap).
+    T_draw = np.concatenate([T, T]) if octant else T
+    faces = np.concatenate([syy, syy, sxx, sxx]) if octant else np.concatenate([syy, syy])
+    for name, label, kw in (("temperature", "T (°C)", dict(C=T_draw, cmap="inferno")),
+                            ("stress_y", "σy (MPa)", dict(facecolors=faces, cmap="RdBu_r"))):
         fig, ax = plt.subplots(figsize=(6, 5.5))
-        vals = kw.get("C", syy)
+        vals = kw.get("C", faces)
         if name == "stress_y":
-            lim = float(np.max(np.abs(syy)))
+            lim = float(np.max(np.abs(faces)))
             c = ax.tripcolor(tri, vmin=-lim, vmax=lim, **kw)
         else:
-            c = ax.tricontourf(tri, T, levels=21, cmap="inferno")
+            c = ax.tricontourf(tri, T_draw, levels=21, cmap="inferno")
         fig.colorbar(c, ax=ax, label=label)
         ax.set_aspect("equal")
         ax.set_xlabel("x (mm)")
@@ -109,7 +120,7 @@ def main():
     axes[0].set_ylabel("surface T (°C)")
     axes[1].set_ylabel("gap (µm)")
     axes[2].set_ylabel("contact pressure (MPa)")
-    axes[2].set_xlabel("arc length from the x = 0 face centre (mm); corner in the middle")
+    axes[2].set_xlabel("arc length from the x = 0 face centre (mm)" + ("; corner at the end" if octant else "; corner in the middle"))
     axes[0].legend(fontsize=8)
     fig.tight_layout()
     fig.savefig(os.path.join(docs, "billet_perimeter.png"), dpi=80)
@@ -117,13 +128,13 @@ def main():
 
     # Numbers for the doc.
     Ts, gs, ps = T[side], g_end[side], last["contact_pressure"][:][side]
-    half = arc[-1] / 2
+    half = arc[-1] if octant else arc[-1] / 2  # the corner (the diagonal)
     face_part = arc < half
     hot = int(np.argmax(np.where(np.abs(arc - half) > 2e-3, Ts, -1e9)))  # hottest surface point off the corner arc
     force_face = float(np.trapz(np.where(face_part, ps, 0.0), arc))
     key = {(round(a * 1e8), round(b * 1e8)): i for i, (a, b) in enumerate(zip(x, y))}
     mirror = [key.get((round(b * 1e8), round(a * 1e8))) for a, b in zip(x, y)]
-    asym = max(abs(T[i] - T[j]) for i, j in enumerate(mirror) if j is not None)
+    asym = max((abs(T[i] - T[j]) for i, j in enumerate(mirror) if j is not None), default=0.0)
     at = {round(tt, 6): (a, b, c) for tt, a, b, c in zip(t, s_sol, s_liq, s_diag)}
     print(f"solidus depth 5/10/17 s: {at.get(5.0, (0,))[0]:.2f} / {at.get(10.0, (0,))[0]:.2f} / "
           f"{s_sol[-1]:.2f} mm; K fit (t >= 2 s) {k:.3f}, at end {s_sol[-1] / math.sqrt(t_end):.3f} mm/sqrt(s)")
@@ -131,8 +142,8 @@ def main():
           f"diagonal solidus {s_diag[-1]:.2f} mm; face-centre surface T {T[face[0]]:.0f} C")
     print(f"hot spot {Ts[hot]:.0f} C at {1e3 * abs(arc[hot] - half):.1f} mm from the corner, gap {1e6 * gs[hot]:.0f} um;"
           f" largest gap {1e6 * gs.max():.0f} um at {1e3 * abs(arc[int(np.argmax(gs))] - half):.1f} mm from the corner")
-    print(f"mold force on the x = 0 .. corner face {force_face:.0f} N/m; syy min/max {syy.min():.2f} / "
-          f"{syy.max():.2f} MPa; diagonal asymmetry of T {asym:.2e} C")
+    print(f"mold force on the x = 0 .. corner face {force_face:.0f} N/m; syy min/max over the quarter {faces.min():.2f} / "
+          f"{faces.max():.2f} MPa" + ("" if octant else f"; diagonal asymmetry of T {asym:.2e} C"))
 
 
 if __name__ == "__main__":

@@ -132,12 +132,18 @@ constexpr KeyDescriptor schema[] = {
    "`[[mechanical_bc]]`: a mechanical boundary condition. Surfaces without one are traction free."},
   {"mechanical_bc[].group", K::string, N::required, "", "", any, "",
    "Any node set (fixed, displacement, velocity, tie) or a facet set (pressure)."},
-  {"mechanical_bc[].type", K::choice, N::required, "", "", any, "fixed|displacement|velocity|tie|pressure|ferrostatic",
+  {"mechanical_bc[].type", K::choice, N::required, "", "", any, "fixed|displacement|velocity|tie|pressure|ferrostatic|symmetry",
    "`fixed`: zero displacement. `displacement`, `velocity`: prescribed vs time. `tie`: the nodes share one "
    "displacement (generalized plane strain by coupling, as in the paper). `pressure`: normal load. "
-   "`ferrostatic`: a pressure p = ρ_l g (V_c t + meniscus_depth) built from the keys below."},
+   "`ferrostatic`: a pressure p = ρ_l g (V_c t + meniscus_depth) built from the keys below. `symmetry`: a "
+   "mirror plane of any orientation (zero displacement along `normal`, free in the plane), e.g. the diagonal "
+   "of a square billet."},
   {"mechanical_bc[].components", K::choice_list, N::conditional, "", "", any, "x|y|z",
-   "Constrained components; required except for pressure (a symmetry plane is `fixed` on its normal)."},
+   "Constrained components; required except for pressure, ferrostatic and symmetry (a coordinate symmetry "
+   "plane may also be `fixed` on its normal)."},
+  {"mechanical_bc[].normal", K::point, N::conditional, "", "", any, "",
+   "symmetry: normal of the mirror plane, [x, y] or [x, y, z], any length (it is normalized). Every node of the "
+   "group must lie on one plane with this normal. Required for symmetry."},
   {"mechanical_bc[].value", K::time_table, N::conditional, "", "m, m/s or Pa", any, "",
    "Displacement, velocity or pressure (positive pushes inwards) vs time in s. Required for those types, "
    "refused for fixed and tie."},
@@ -190,8 +196,10 @@ constexpr KeyDescriptor schema[] = {
   // ------------------------------------------------------------------ time control
   {"time", K::section, N::required, "", "", any, "", "Time control of the explicit integration."},
   {"time.end", K::real, N::required, "", "s", positive, "", "End time."},
-  {"time.target_dt", K::real, N::optional, "0.0", "s", non_negative, "",
-   "When > 0, variable mass scaling raises nodal masses so that the mechanical step reaches this."},
+  {"time.target_dt", K::time_table, N::optional, "0.0", "s", non_negative, "",
+   "When > 0, variable mass scaling raises nodal masses so that the mechanical step reaches this. A table "
+   "`{ t = [...], value = [...] }` (linear in simulated time, all values > 0) lets the step grow as the solid "
+   "takes over, e.g. small while a nearly all-liquid slice holds no strain energy (see docs/billet.md)."},
   {"time.fixed_dt", K::real, N::optional, "0.0", "s", non_negative, "",
    "When > 0, forces this step without mass scaling; refused above the stable limit. Exclusive with target_dt."},
   {"time.mass_scaling_interval", K::integer, N::optional, "100", "steps", at_least(1), "",

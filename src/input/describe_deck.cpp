@@ -76,6 +76,7 @@ const char* name(MechanicalBcKind k) {
     case MechanicalBcKind::velocity: return "velocity";
     case MechanicalBcKind::tie: return "tie";
     case MechanicalBcKind::pressure: return "pressure";
+    case MechanicalBcKind::symmetry: return "symmetry";
   }
   return "";
 }
@@ -163,6 +164,11 @@ std::string describe_deck(const Deck& deck) {
     w.header("[[mechanical_bc]]");
     w.line("group", str(bc.group), "mechanical_bc[].group");
     w.line("type", str(name(bc.kind)), "mechanical_bc[].type");
+    if (bc.kind == MechanicalBcKind::symmetry) {
+      w.line("normal", fmt::format("[{}, {}, {}]", num(bc.normal[0]), num(bc.normal[1]), num(bc.normal[2])),
+             "mechanical_bc[].normal");
+      continue;
+    }
     if (bc.kind != MechanicalBcKind::pressure) {
       std::string c = "[";
       for (int i = 0; i < 3; ++i)
@@ -180,7 +186,8 @@ std::string describe_deck(const Deck& deck) {
   const TimeControl& t = deck.time;
   w.header("[time]");
   w.line("end", num(t.end_time), "time.end");
-  w.line_with_unit("target_dt", num(t.target_dt), t.target_dt > 0 ? "s, mass scaling on" : "s, mass scaling off");
+  w.line_with_unit("target_dt", t.target_dt.is_constant() ? num(t.target_dt(0.0)) : table(t.target_dt, "t"),
+                   t.mass_scaling() ? "s, mass scaling on" : "s, mass scaling off");
   w.line("fixed_dt", num(t.fixed_dt), "time.fixed_dt");
   w.line("mass_scaling_interval", fmt::format("{}", t.mass_scaling_interval), "time.mass_scaling_interval");
   w.line("safety_factor", num(t.safety_factor), "time.safety_factor");

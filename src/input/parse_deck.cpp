@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <optional>
 
@@ -229,8 +230,21 @@ MechanicalBc read_mechanical_bc(const TomlReader& r, const Section& s) {
             : type == "displacement" ? MechanicalBcKind::displacement
             : type == "velocity"     ? MechanicalBcKind::velocity
             : type == "tie"          ? MechanicalBcKind::tie
+            : type == "symmetry"     ? MechanicalBcKind::symmetry
                                      : MechanicalBcKind::pressure;
   if (type == "ferrostatic") return read_ferrostatic(r, s, std::move(bc));
+  if (type != "symmetry") r.refuse(s, "normal", "only applies to type = \"symmetry\"");
+  if (type == "symmetry") {
+    r.refuse(s, "components", "does not apply to type = \"symmetry\" (it constrains the displacement along normal)");
+    r.refuse(s, "value", "does not apply to type = \"symmetry\"");
+    if (!r.has(s, "normal")) r.fail_missing(s, "normal", "type = \"symmetry\"");
+    bc.normal = r.point(s, "normal");
+    bc.normal_where = r.ref(r.node(s, "normal"), s.child("normal"));
+    const double len = std::sqrt(bc.normal[0] * bc.normal[0] + bc.normal[1] * bc.normal[1] + bc.normal[2] * bc.normal[2]);
+    if (!(len > 0.0) || !std::isfinite(len)) r.fail(r.node(s, "normal"), s.child("normal"), "must be a non-zero vector");
+    for (double& c : bc.normal) c /= len;
+    return bc;
+  }
   for (const char* k : {"casting_speed", "liquid_density", "meniscus_depth", "gravity"})
     r.refuse(s, k, "only applies to type = \"ferrostatic\"");
   if (bc.kind == MechanicalBcKind::pressure) {
@@ -254,9 +268,13 @@ TimeControl read_time(const TomlReader& r, const Section& root) {
   const Section s = r.section(root, "time");
   TimeControl t;
   t.end_time = r.real(s, "end");
-  t.target_dt = r.real(s, "target_dt");
+  t.target_dt = r.table(s, "target_dt");
+  const std::vector<double>& steps = t.target_dt.y();
+  if (!t.target_dt.is_constant() && *std::min_element(steps.begin(), steps.end()) <= 0.0)
+    r.fail(r.node(s, "target_dt"), s.child("target_dt.value"),
+           "a schedule needs every value > 0 (mass scaling cannot be switched off during a run)");
   t.fixed_dt = r.real(s, "fixed_dt");
-  if (t.target_dt > 0.0 && t.fixed_dt > 0.0)
+  if (t.mass_scaling() && t.fixed_dt > 0.0)
     r.fail(r.node(s, "fixed_dt"), s.child("fixed_dt"),
            "give either target_dt (mass scaling) or fixed_dt (no mass scaling), not both");
   t.mass_scaling_interval = r.integer(s, "mass_scaling_interval");

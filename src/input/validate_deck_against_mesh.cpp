@@ -4,10 +4,13 @@
 // What each entity needs (mesh.hpp explains how gmsh groups become cell blocks, facet sets and node sets):
 //   [[block]]                                   → a cell group (the mesh dimension); every cell group needs one
 //   thermal flux / convection, mechanical pressure → a facet set (boundary of the mesh dimension − 1)
-//   thermal temperature, fixed / displacement / velocity / tie → any node set (facet sets are node sets too)
+//   thermal temperature, fixed / displacement / velocity / tie / symmetry → any node set (facet sets are node sets
+//   too); a symmetry group must also be planar with the given normal
 // and the options that only make sense in one dimension: `plane` and no z component on 2D meshes.
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "meniscus/core/error.hpp"
@@ -56,6 +59,27 @@ void require_nodes(const Mesh& mesh, const SourceRef& where, const std::string& 
                           kind.empty() ? "not a group of the mesh" : kind, names_of(mesh.node_sets)));
 }
 
+/// A symmetry group must lie on one plane with the given normal: the spread of n·x over its nodes within 1e-6
+/// of the mesh size (a curved or misplaced group would be squeezed flat by the constraint).
+void require_planar(const Mesh& mesh, const MechanicalBc& bc, const SourceRef& where) {
+  const NodeSet* ns = mesh.find_node_set(bc.group);
+  if (mesh.dim() == 2 && bc.normal[2] != 0.0) fail(where, "has a z component on a 2D mesh");
+  double lo = 1e300, hi = -1e300, size = 0.0;
+  int lo_node = 0, hi_node = 0;
+  for (std::size_t i = 0; i * 3 < mesh.coordinates.size(); ++i)
+    for (int d = 0; d < 3; ++d) size = std::max(size, std::abs(mesh.coordinates[i * 3 + d]));
+  for (int node : ns->nodes) {
+    const double* x = &mesh.coordinates[static_cast<std::size_t>(node) * 3];
+    const double p = x[0] * bc.normal[0] + x[1] * bc.normal[1] + x[2] * bc.normal[2];
+    if (p < lo) lo = p, lo_node = node;
+    if (p > hi) hi = p, hi_node = node;
+  }
+  if (hi - lo > 1e-6 * size)
+    fail(where, fmt::format("the nodes of '{}' do not lie on one plane with this normal: nodes {} and {} are {:.3g} m "
+                            "apart along it", bc.group, mesh.node_source_ids.empty() ? lo_node : mesh.node_source_ids[lo_node],
+                            mesh.node_source_ids.empty() ? hi_node : mesh.node_source_ids[hi_node], hi - lo));
+}
+
 /// The same place, another key of the same table: `block[0].group` → `block[0].plane`.
 SourceRef sibling(SourceRef where, std::string_view key) {
   const auto dot = where.key.rfind('.');
@@ -92,6 +116,7 @@ void validate_deck_against_mesh(const Deck& deck, const Mesh& mesh) {
       continue;
     }
     require_nodes(mesh, bc.where, bc.group);
+    if (bc.kind == MechanicalBcKind::symmetry) require_planar(mesh, bc, bc.normal_where);
     if (bc.components[2] && mesh.dim() == 2)
       fail(sibling(bc.where, "components"), "component z on a 2D mesh (only x and y exist)");
   }

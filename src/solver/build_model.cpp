@@ -205,6 +205,23 @@ Model build_model(const Deck& deck, const Mesh& mesh) {
       continue;
     }
     const NodeSet& ns = node_set(mesh, bc.group, bc.where);
+    if (bc.kind == MechanicalBcKind::symmetry) {
+      // A plane along a coordinate axis is the same as `fixed` on that component, done exactly that way.
+      int axis = -1;
+      for (int d = 0; d < 3; ++d)
+        if (std::abs(bc.normal[d]) == 1.0) axis = d;
+      if (axis >= 0) {
+        KinematicBc k{MechanicalBcKind::fixed, {}, {}};
+        for (int node : ns.nodes) {
+          k.dofs.push_back(node * 3 + axis);
+          m.dof_constrained[static_cast<std::size_t>(node) * 3 + axis] = 1;
+        }
+        m.kinematic_bcs.push_back(std::move(k));
+      } else {
+        m.symmetry_planes.push_back(SymmetryPlane{ns.nodes, bc.normal});
+      }
+      continue;
+    }
     for (int d = 0; d < 3; ++d) {
       if (!bc.components[d]) continue;
       if (d >= m.dim)

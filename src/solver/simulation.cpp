@@ -97,7 +97,7 @@ void Simulation::initialize() {
     compute_internal_forces(m, 0.0, tc.bulk_viscosity, sums_);  // restores the skipped cells' zero tangents
     commit_material_states(m);
   }
-  if (tc.target_dt > 0.0) {
+  if (tc.mass_scaling()) {
     rescale_masses();
     // Recompute the limit with the scaled densities.
     std::fill(m.f.begin(), m.f.end(), 0.0);
@@ -110,7 +110,7 @@ void Simulation::initialize() {
   dist_.halo.sum(m.f, 3);
   reduce_step_sums(0.0, owned_enthalpy(), 0.0);
   reduce_limits();
-  compute_accelerations(tc.target_dt > 0 ? tc.target_dt : std::max(tc.fixed_dt, 0.0));
+  compute_accelerations(tc.mass_scaling() ? target_dt() : std::max(tc.fixed_dt, 0.0));
   enthalpy0_ = stored_enthalpy_total_;
   energy_ = EnergyAudit{};
   energy_.added_mass_ratio = added_mass_ratio_;
@@ -139,16 +139,17 @@ double Simulation::choose_step(double dt_max) {
     }
     dt = tc.fixed_dt;
     dt_control_ = "fixed";
-  } else if (tc.target_dt > 0.0) {
-    if (tc.target_dt > dt_mech) {
+  } else if (tc.mass_scaling()) {
+    const double target = target_dt();
+    if (target > dt_mech) {
       // Stiffness rose since the last scaling (cooling): rescale now rather than let the step shrink.
       rescale_masses();
       // The limit scales with √ρ, which the new densities just restored for every cell; a^n must use the
       // new masses too, or a newly stiff cell (a freshly solidified one) kicks its light nodes apart.
-      dt_mech = tc.target_dt;
-      compute_accelerations(tc.target_dt);
+      dt_mech = target;
+      compute_accelerations(target);
     }
-    dt = std::min(tc.target_dt, dt_mech);
+    dt = std::min(target, dt_mech);
     dt_control_ = "target";
   } else {
     dt = dt_mech;
@@ -175,6 +176,19 @@ double Simulation::choose_step(double dt_max) {
   }
   return dt;
 }
+
+namespace {
+/// w ← w − (w·n) n at the nodes of every skew mirror plane (lumped masses are isotropic, so projecting the
+/// acceleration is the constrained solution of M a = f with a·n = 0).
+void project_onto_symmetry_planes(const Model& m, std::vector<double>& w) {
+  for (const SymmetryPlane& p : m.symmetry_planes)
+    for (int node : p.nodes) {
+      double* x = &w[static_cast<std::size_t>(node) * 3];
+      const double wn = x[0] * p.normal[0] + x[1] * p.normal[1] + x[2] * p.normal[2];
+      for (int d = 0; d < 3; ++d) x[d] -= wn * p.normal[d];
+    }
+}
+}  // namespace
 
 double Simulation::kick_and_drift(double dt) {
   // v^{n+½} = v^{n−½} + ½(Δt^{n−½}+Δt^{n+½}) a^n and u^{n+1} = u^n + Δt v^{n+½} in one pass, with the kinetic
@@ -227,6 +241,7 @@ void Simulation::apply_kinematic_bcs(double dt) {
         break;
     }
   }
+  project_onto_symmetry_planes(m, m.v);
   // A tie that contains a constrained node follows that node's boundary condition.
   for (std::size_t k = 0; k < m.ties.size(); ++k) {
     const TieConstraint& tc = tie_constraints_[k];
@@ -284,6 +299,7 @@ void Simulation::compute_accelerations(double dt) {
   double* a = m.a.data();
   for (std::size_t i = 0; i < n3 / 3; ++i)
     for (int d = 0; d < 3; ++d) a[i * 3 + d] = fixed[i * 3 + d] ? 0.0 : f[i * 3 + d] * inv_m[i];
+  project_onto_symmetry_planes(m, m.a);
   for (std::size_t k = 0; k < m.ties.size(); ++k) {
     const Tie& t = m.ties[k];
     const double at = tie_constraints_[k].constrained || tie_mass_[k] <= 0.0 ? 0.0 : tie_force_[k] / tie_mass_[k];
@@ -340,7 +356,7 @@ void Simulation::reduce_limits() {
   mech_local_ = sums_.stable;
   // Penalty springs: without mass scaling their limit combines with the cells' (Δt⁻² add); with mass scaling
   // the penalty masses already keep them stable at the target.
-  if (deck_.time.target_dt <= 0.0)
+  if (!deck_.time.mass_scaling())
     for (const MoldContact& c : contacts_) {
       const double dc = c.stable_step(model_);
       if (dc < 1e299) mech_local_.dt = 1.0 / std::sqrt(1.0 / (mech_local_.dt * mech_local_.dt) + 1.0 / (dc * dc));
@@ -357,8 +373,12 @@ void Simulation::reduce_limits() {
 void Simulation::rescale_masses() {
   Model& m = model_;
   const TimeControl& tc = deck_.time;
-  compute_scaled_masses(m, tc.target_dt, tc.safety_factor, tc.bulk_viscosity);
-  for (MoldContact& c : contacts_) c.add_penalty_masses(m, tc.target_dt, tc.safety_factor);
+  // A growing schedule: scale for the step the schedule reaches by the next pass, so that the step follows the
+  // schedule without a forced pass every step (the masses are heavier than needed by that small growth).
+  const double now = target_dt();
+  const double target = std::max(now, tc.target_dt(time_ + tc.mass_scaling_interval * now));
+  compute_scaled_masses(m, target, tc.safety_factor, tc.bulk_viscosity);
+  for (MoldContact& c : contacts_) c.add_penalty_masses(m, target, tc.safety_factor);
   dist_.halo.sum(m.mass, 1);  // shared nodes: the sum over every rank's cells, before momentum is conserved
   refresh_inverses(m);
   // Tie velocities before the change (one per tie; 0 where this rank has none of its nodes).
@@ -481,7 +501,7 @@ void Simulation::step(double t_land) {
   ++steps_;
   audit_energy();
   reduce_limits();
-  if (tc.target_dt > 0.0 && ++steps_since_scaling_ >= tc.mass_scaling_interval) {
+  if (tc.mass_scaling() && ++steps_since_scaling_ >= tc.mass_scaling_interval) {
     rescale_masses();
     // Nodal masses changed: accelerations follow from the same forces.
     compute_accelerations(dt_nominal_);

@@ -1,12 +1,15 @@
 // SPDX-License-Identifier: MIT
 // The first 0.5 s of cases/billet.toml with the mold contact: the heat balance closes (all heat enters through the
 // gap), the run stays quasi-static (KE/SE under the paper's 5 %), the mold carries the ferrostatic load, and the
-// quarter section stays symmetric about its diagonal.
+// quarter section stays symmetric about its diagonal. The octant the case uses (a skew mirror plane on the
+// diagonal) gives what the quarter gives.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <string>
 #include <vector>
 
 #include "contact/billet_probe.hpp"
@@ -26,7 +29,8 @@ TEST(Billet, ShortRunClosesTheHeatBalanceAndTheMoldCarriesTheFerrostaticLoad) {
   // (0.68 at this step, 0.19 at 5e-5 s, 0.022 at 2.5e-5 s).
   const Case c = load_case(MENISCUS_SOURCE_DIR "/cases/billet.toml",
                            {"time.target_dt=1e-4", "mesh.parameters.h_t=1e-3", "mesh.parameters.h_mold=0.5e-3",
-                            "mesh.parameters.h_liquid=1.2e-3", "contact[0].taper=0.0"});
+                            "mesh.parameters.h_liquid=1.2e-3", "contact[0].taper=0.0", "mesh.parameters.octant=0",
+                            "mechanical_bc[1].normal=[0,1]"});
   ASSERT_TRUE(c.deck.thermal_bcs.empty()) << "the heat check below assumes the gap is the only heat path";
   Simulation s(c.deck, c.mesh, Communicator::world());
   s.initialize();
@@ -91,6 +95,71 @@ TEST(Billet, ShortRunClosesTheHeatBalanceAndTheMoldCarriesTheFerrostaticLoad) {
               s.steps(), e.max_ke_se_ratio, residual_sum / samples, -fy_sum / samples, -fx_sum / samples,
               load_sum / samples, e.boundary_heat, gap_heat, asym,
               1e3 * test::isotherm_depth(m, test::symmetry_line(m, 0), m.thermal_materials[0].solidus));
+}
+
+// The octant (a skew mirror plane on x = y) against the quarter (two octants, mirror images on a symmetric mesh):
+// the quarter's solution is symmetric, so it satisfies the octant's constraint, and both must give the same fields
+// where they overlap. Measured over 0.1 s at the case's 35 µs step: T to 2e-15, u to 3e-11, σ to 3e-8 of their
+// largest values (round-off amplified by the stiff penalty contact and the near-zero-strength liquid; at a
+// 100 µs step, where the all-liquid slice is far from quasi-static, the amplification reaches 1e-5).
+TEST(Billet, OctantWithADiagonalMirrorPlaneMatchesTheQuarter) {
+  const std::vector<std::string> common;  // the case as it is (its step), stopped at 0.1 s
+  std::vector<std::string> quarter = common;
+  quarter.insert(quarter.end(), {"mesh.parameters.octant=0", "mechanical_bc[1].normal=[0,1]"});
+  const Case oc = load_case(MENISCUS_SOURCE_DIR "/cases/billet.toml", common);
+  const Case qc = load_case(MENISCUS_SOURCE_DIR "/cases/billet.toml", quarter);
+  ASSERT_EQ(oc.deck.mechanical_bcs.at(1).kind, MechanicalBcKind::symmetry);
+  Simulation o(oc.deck, oc.mesh, Communicator::world()), q(qc.deck, qc.mesh, Communicator::world());
+  o.initialize();
+  q.initialize();
+  ASSERT_EQ(2 * o.model().num_cells, q.model().num_cells);
+  while (o.time() < 0.1 - 1e-12) o.step(0.1);
+  while (q.time() < 0.1 - 1e-12) q.step(0.1);
+  const Model& a = o.model();
+  const Model& b = q.model();
+  auto key = [](const double* x) { return std::pair<long, long>(std::lround(x[0] * 1e8), std::lround(x[1] * 1e8)); };
+  std::map<std::pair<long, long>, int> in_quarter;
+  for (int i = 0; i < b.num_nodes; ++i) in_quarter[key(&b.x[i * 3])] = i;
+  double dT = 0, dU = 0, Tmax = 0, Umax = 0, along_normal = 0;
+  for (int i = 0; i < a.num_nodes; ++i) {
+    const auto it = in_quarter.find(key(&a.x[i * 3]));
+    ASSERT_NE(it, in_quarter.end()) << "octant node " << i << " not in the quarter";
+    const int j = it->second;
+    dT = std::max(dT, std::abs(a.T[i] - b.T[j]));
+    Tmax = std::max(Tmax, std::abs(b.T[j]));
+    for (int d = 0; d < 2; ++d) {
+      dU = std::max(dU, std::abs(a.u[i * 3 + d] - b.u[j * 3 + d]));
+      Umax = std::max(Umax, std::abs(b.u[j * 3 + d]));
+    }
+    if (std::abs(a.x[i * 3] - a.x[i * 3 + 1]) < 1e-12)  // on the mirror plane: no displacement along (1, −1)
+      along_normal = std::max(along_normal, std::abs(a.u[i * 3] - a.u[i * 3 + 1]));
+  }
+  std::map<std::pair<long, long>, int> cell_in_quarter;
+  auto centre = [](const Model& m, const Block& blk, int c) {
+    std::array<double, 2> x{};
+    for (int k = 0; k < 4; ++k)
+      for (int d = 0; d < 2; ++d) x[d] += 0.25 * m.x[blk.cells_to_nodes[c * 4 + k] * 3 + d];
+    return x;
+  };
+  const Block& qb = b.blocks.at(0);
+  const Block& ob = a.blocks.at(0);
+  for (int c = 0; c < qb.num_cells(); ++c) cell_in_quarter[key(centre(b, qb, c).data())] = c;
+  double dS = 0, Smax = 0;
+  for (int c = 0; c < ob.num_cells(); ++c) {
+    const auto it = cell_in_quarter.find(key(centre(a, ob, c).data()));
+    ASSERT_NE(it, cell_in_quarter.end());
+    for (int k = 0; k < 4; ++k) {
+      dS = std::max(dS, std::abs(ob.stress[c * 6 + k] - qb.stress[it->second * 6 + k]));
+      Smax = std::max(Smax, std::abs(qb.stress[it->second * 6 + k]));
+    }
+  }
+  EXPECT_LT(dT, 1e-12 * Tmax);
+  EXPECT_LT(dU, 1e-8 * Umax);
+  EXPECT_LT(dS, 1e-5 * Smax);
+  EXPECT_LT(along_normal, 1e-15 * Umax) << "the diagonal nodes must move along the mirror plane";
+  EXPECT_GT(Smax, 1e3) << "the comparison needs a stressed shell";
+  std::printf("octant vs quarter at 0.1 s: dT %.2e of %.0f C, du %.2e of %.3g m, dsigma %.2e of %.3g Pa\n", dT, Tmax,
+              dU, Umax, dS, Smax);
 }
 
 }  // namespace

@@ -97,6 +97,39 @@ TEST(MoldContact, PressedBlockCarriesTheLoadWithinThePenaltyTolerance) {
               force_sum / samples / (p0 * W), pen_sum / samples / g_static, max_pen / g_static, max_imbalance);
 }
 
+TEST(MoldContact, PressedHexBlockOnAnExtrudedMoldCarriesTheLoad) {
+  // The same block in 3D (hex8, 8 × 4 × 2 cells, 4 mm deep) on the floor polyline extruded along z: the contact
+  // force is p W D and the penetration the surface cell's spring, as in 2D.
+  const double p0 = 10e6, ramp = 60e-6, hold = 60e-6, D = 0.004;
+  const Mesh mesh = make_box_mesh(BoxSpec{{8, 4, 2}, {W, H, D}, {0, 0, 0}, 3});
+  Deck d = pressed_deck(p0, ramp, 0.1);
+  d.mechanical_bcs.push_back(test::fixed("xmin", true, false));
+  d.mechanical_bcs.push_back(test::fixed("zmin", false, false, true));
+  Simulation s(d, mesh, Communicator::world());
+  s.initialize();
+  double force_sum = 0.0, pen_sum = 0.0, lateral = 0.0;
+  int samples = 0;
+  while (s.time() < ramp + hold) {
+    s.step();
+    if (s.time() <= ramp) continue;
+    const MoldContact& mc = s.contacts()[0];
+    force_sum += mc.sums().normal_force[1];
+    lateral = std::max({lateral, std::abs(mc.sums().normal_force[0]), std::abs(mc.sums().normal_force[2])});
+    double ag = 0.0, a = 0.0;
+    for (std::size_t i = 0; i < mc.gap().size(); ++i) ag -= mc.area()[i] * mc.gap()[i], a += mc.area()[i];
+    pen_sum += ag / a;
+    ++samples;
+  }
+  ASSERT_GT(samples, 50);
+  EXPECT_EQ(s.contacts()[0].nodes().size(), 9u * 3u) << "every node of the ymin face is a contact node";
+  EXPECT_NEAR(force_sum / samples, p0 * W * D, 0.01 * p0 * W * D);
+  const double g_static = p0 * (H / 4) / lambda2mu;
+  EXPECT_NEAR(pen_sum / samples, g_static, 0.1 * g_static);
+  EXPECT_LT(lateral, 1e-9 * p0 * W * D) << "a horizontal floor pushes only along y";
+  std::printf("pressed hex: force/pWD %.5f, penetration/g_static %.4f\n", force_sum / samples / (p0 * W * D),
+              pen_sum / samples / g_static);
+}
+
 TEST(MoldContact, SlidingBlockStopsWhereCoulombFrictionSays) {
   const double p0 = 1e6, mu = 0.3, v0 = 1.0, settle = 60e-6;
   const Mesh mesh = block_mesh();

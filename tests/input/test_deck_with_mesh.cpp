@@ -41,7 +41,8 @@ TEST(DeckWithMesh, GoodDecksMatchTheirMesh) {
 }
 
 TEST(DeckWithMesh, GroupErrorsAgainstTheRealMesh) {
-  for (const char* name : {"bad/missing_mesh_group.toml", "bad/wrong_group_kind.toml", "bad/z_component_in_2d.toml"}) {
+  for (const char* name : {"bad/missing_mesh_group.toml", "bad/wrong_group_kind.toml", "bad/z_component_in_2d.toml",
+                           "mesh_bad/symmetry_not_planar.toml"}) {
     SCOPED_TRACE(name);
     const fs::path file = deck_path(name);
     const Deck d = parse_deck(file, {"mesh.parameters.L=1e-3"});

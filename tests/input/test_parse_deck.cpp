@@ -104,7 +104,7 @@ TEST(ParseDeck, FullDeckLandsInTheRightFields) {
   EXPECT_EQ(d.mechanical_bcs[3].components, (std::array<bool, 3>{true, true, false}));
 
   EXPECT_DOUBLE_EQ(d.time.end_time, 21.0);
-  EXPECT_DOUBLE_EQ(d.time.target_dt, 1.0e-4);
+  EXPECT_DOUBLE_EQ(d.time.target_dt(0.0), 1.0e-4);
   EXPECT_EQ(d.time.mass_scaling_interval, 50);
   EXPECT_DOUBLE_EQ(d.time.safety_factor, 0.8);
   EXPECT_FALSE(d.time.thermal_subcycling);
@@ -153,7 +153,7 @@ TEST(ParseDeck, OmittedKeysTakeTheStructDefaults) {
   EXPECT_EQ(d.blocks[0].hourglass_stiffness, b0.hourglass_stiffness);
   EXPECT_EQ(d.blocks[0].skip_liquid, b0.skip_liquid);
   const TimeControl t0{};
-  EXPECT_EQ(d.time.target_dt, t0.target_dt);
+  EXPECT_EQ(d.time.target_dt.y(), t0.target_dt.y());
   EXPECT_EQ(d.time.fixed_dt, t0.fixed_dt);
   EXPECT_EQ(d.time.mass_scaling_interval, t0.mass_scaling_interval);
   EXPECT_EQ(d.time.safety_factor, t0.safety_factor);
@@ -222,7 +222,7 @@ TEST(ParseDeck, ResolvedEchoParsesBackToTheSameDeck) {
   EXPECT_EQ(d.thermal_bcs[0].value.y(), e.thermal_bcs[0].value.y());
   EXPECT_EQ(d.thermal_bcs[1].h.x(), e.thermal_bcs[1].h.x());
   EXPECT_EQ(d.mechanical_bcs[3].components, e.mechanical_bcs[3].components);
-  EXPECT_EQ(d.time.target_dt, e.time.target_dt);
+  EXPECT_EQ(d.time.target_dt.y(), e.time.target_dt.y());
   EXPECT_EQ(d.output.fields, e.output.fields);
   EXPECT_EQ(d.output.probes[0].end, e.output.probes[0].end);
   // And the echo of the echo is the same text: nothing drifts.

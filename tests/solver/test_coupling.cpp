@@ -41,7 +41,7 @@ Deck weiner_boley_slice() {
   tie.components = {false, true, false};
   d.mechanical_bcs = {test::fixed("ymin", false, true), tie, test::fixed("xmax", true, false)};
   d.time.end_time = 2.0;
-  d.time.target_dt = 1e-4;
+  d.time.target_dt = Table1D(1e-4);
   d.time.bulk_viscosity = 0.06;
   return d;
 }
@@ -84,7 +84,7 @@ TEST(Coupling, ThermalSubcyclingLeavesTheTemperatureFieldUnchanged) {
   // sub-cycling the whole increment drops to the thermal limit; with it, the mechanics takes 1e-2 s steps and the
   // heat equation three sub-steps inside each.
   Deck a = weiner_boley_slice();
-  a.time.target_dt = 1e-2;
+  a.time.target_dt = Table1D(1e-2);
   a.time.thermal_subcycling = false;
   Deck b = a;
   b.time.thermal_subcycling = true;

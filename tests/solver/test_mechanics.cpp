@@ -100,7 +100,7 @@ TEST(Mechanics, FreeBodyHeatedUniformlyExpandsWithoutStress) {
     deck.thermal_bcs = {ramp_temperature("ymin", 0.1, 0.0, 100.0), ramp_temperature("ymax", 0.1, 0.0, 100.0)};
     deck.initial.temperature = 0.0;
     deck.time.end_time = 0.2;
-    deck.time.target_dt = 2e-5;
+    deck.time.target_dt = Table1D(2e-5);
     deck.time.bulk_viscosity = 0.06;
     const Mesh mesh = box(dim, 8, 1, 2, 0.08, 0.01, 0.02);
     Simulation sim(deck, mesh, Communicator::world());
@@ -123,23 +123,35 @@ TEST(Mechanics, FreeBodyHeatedUniformlyExpandsWithoutStress) {
   }
 }
 
+namespace {
+/// A 3D bar (4 cells along x, one cell thick), x fixed on both ends, lateral faces free, heated uniformly to
+/// 100 K over 1 s through its ymin and ymax faces (every node lies on one of them).
+struct RestrainedBar {
+  test::SimpleMaterial material;
+  Deck deck;
+  Mesh mesh;
+};
+RestrainedBar restrained_bar(double yield_stress, double end, Table1D target_dt) {
+  RestrainedBar b;
+  b.material.expansion = 1.2e-5;
+  b.material.yield_stress = yield_stress;
+  b.deck = test::make_deck(test::make_material(b.material), Integration::full);
+  b.deck.mechanical_bcs = {test::fixed("xmin", true, false), test::fixed("xmax", true, false),
+                           test::fixed("ymin", false, true), test::fixed("zmin", false, false, true)};
+  b.deck.thermal_bcs = {ramp_temperature("ymin", 1.0, 0.0, 100.0), ramp_temperature("ymax", 1.0, 0.0, 100.0)};
+  b.deck.initial.temperature = 0.0;
+  b.deck.time.end_time = end;
+  b.deck.time.target_dt = std::move(target_dt);
+  b.mesh = box(3, 4, 1, 1, 0.04, 0.01, 0.01);
+  return b;
+}
+}  // namespace
+
 TEST(Mechanics, RestrainedBarHeatedFollowsThermalStressUntilYield) {
-  // 3D bar, x fixed on both ends, lateral faces free: σ_x = −E α ΔT, σ_y = σ_z = 0, until |σ_x| = σ_Y.
-  test::SimpleMaterial sm;
-  sm.expansion = 1.2e-5;
-  sm.yield_stress = 150e6;
-  Deck deck = test::make_deck(test::make_material(sm), Integration::full);
-  deck.mechanical_bcs = {test::fixed("xmin", true, false), test::fixed("xmax", true, false),
-                         test::fixed("ymin", false, true), test::fixed("zmin", false, false, true)};
-  // ΔT to reach yield: σ_Y/(E α) = 62.5 K; heat to 100 K over 1 s through all nodes (2 cells thick in y: all
-  // nodes on ymin/ymax? no — use a 1-cell-thick bar).
-  deck.thermal_bcs = {ramp_temperature("ymin", 1.0, 0.0, 100.0), ramp_temperature("ymax", 1.0, 0.0, 100.0)};
-  deck.initial.temperature = 0.0;
-  deck.time.end_time = 1.0;
-  deck.time.target_dt = 1e-4;
-  deck.time.bulk_viscosity = 0.06;
-  const Mesh mesh = box(3, 4, 1, 1, 0.04, 0.01, 0.01);
-  Simulation sim(deck, mesh, Communicator::world());
+  // σ_x = −E α ΔT, σ_y = σ_z = 0, until |σ_x| = σ_Y (ΔT = σ_Y/(E α) = 62.5 K).
+  const RestrainedBar bar = restrained_bar(150e6, 1.0, Table1D(1e-4));
+  const test::SimpleMaterial& sm = bar.material;
+  Simulation sim(bar.deck, bar.mesh, Communicator::world());
   sim.initialize();
   for (double t : {0.3, 0.5, 1.0}) {
     run_to(sim, t);
@@ -153,6 +165,32 @@ TEST(Mechanics, RestrainedBarHeatedFollowsThermalStressUntilYield) {
     }
     std::printf("restrained bar t = %.1f: sigma_x %.5g MPa (expected %.5g)\n", t, s[0] * 1e-6, expect * 1e-6);
   }
+}
+
+TEST(Mechanics, ScheduledTargetStepIsFollowedAndKeepsTheQuasiStaticAnswer) {
+  // The restrained bar again, with a target step growing 4x over the run: every step takes the schedule's value
+  // at its start (or lands on an output), the masses follow without a forced pass each step, and the stress is
+  // still −E α ΔT.
+  const RestrainedBar bar = restrained_bar(1e30, 0.5, Table1D({0.0, 0.2}, {5e-5, 2e-4}));
+  const test::SimpleMaterial& sm = bar.material;
+  const Deck& deck = bar.deck;
+  Simulation sim(bar.deck, bar.mesh, Communicator::world());
+  sim.initialize();
+  int off_schedule = 0, steps = 0;
+  while (sim.time() < 0.5 - 1e-12) {
+    const double expected = deck.time.target_dt(sim.time());
+    const double t0 = sim.time();
+    sim.step(0.5);
+    ++steps;
+    if (std::abs(sim.last_dt() - expected) > 1e-12 * expected && sim.time() < 0.5 - 1e-12) ++off_schedule;
+    ASSERT_LE(sim.last_dt(), expected * (1.0 + 1e-12)) << "t = " << t0;
+  }
+  EXPECT_EQ(off_schedule, 0);
+  // The ramp Δt(t) = a + b t over 0.2 s takes ∫ dt / Δt = ln(4) / b steps, then 0.3 s at 2e-4: 1848 + 1500.
+  EXPECT_NEAR(steps, std::log(4.0) / 7.5e-4 + 1500, 3);
+  const double expect = -sm.youngs_modulus * sm.expansion * 50.0;
+  for (int c = 0; c < 4; ++c) EXPECT_NEAR(sim.cell_stress()[c * 6], expect, 5e-3 * std::abs(expect)) << c;
+  EXPECT_LT(sim.energy().max_ke_se_ratio, 0.05);
 }
 
 namespace {
@@ -175,7 +213,7 @@ std::vector<double> slice_stress(int dim, std::vector<double>& ez_out) {
   deck.mechanical_bcs = {test::fixed("ymin", false, true), tie("ymax", 1), test::fixed("origin", true, false)};
   if (dim == 3) deck.mechanical_bcs.insert(deck.mechanical_bcs.end(), {test::fixed("zmin", false, false, true), tie("zmax", 2)});
   deck.time.end_time = 2.0;
-  deck.time.target_dt = 1e-4;
+  deck.time.target_dt = Table1D(1e-4);
   deck.time.bulk_viscosity = 0.06;
   const int nx = 20;
   const Mesh mesh = box(dim, nx, 1, 1, 0.01, 0.5e-3, 0.5e-3);
@@ -213,7 +251,7 @@ TEST(Mechanics, RestartFromCheckpointIsBitForBit) {
   deck.thermal_bcs = {ramp_temperature("xmin", 0.05, 1000.0, 600.0)};
   deck.mechanical_bcs = {test::fixed("ymin", false, true), test::fixed("origin", true, false)};
   deck.time.end_time = 0.1;
-  deck.time.target_dt = 1e-4;
+  deck.time.target_dt = Table1D(1e-4);
   deck.time.mass_scaling_interval = 37;
   const Mesh mesh = box(2, 10, 3, 1, 0.01, 0.003, 1);
   // Checkpoints are taken at step boundaries (never by shortening a step), so the step sequences agree.

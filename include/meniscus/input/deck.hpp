@@ -103,18 +103,21 @@ struct ThermalBc {
   double ambient = 0.0;  ///< °C, convection sink temperature
 };
 
-enum class MechanicalBcKind { fixed, displacement, velocity, tie, pressure };
+enum class MechanicalBcKind { fixed, displacement, velocity, tie, pressure, symmetry };
 struct MechanicalBc {
   SourceRef where;
-  std::string group;                 ///< node set (fixed, displacement, velocity, tie) or facet set (pressure)
+  std::string group;                 ///< node set (fixed, displacement, velocity, tie, symmetry) or facet set (pressure)
   MechanicalBcKind kind = MechanicalBcKind::fixed;
-  std::array<bool, 3> components{};  ///< x y z (symmetry planes are `fixed` on the normal component)
+  std::array<bool, 3> components{};  ///< x y z (a coordinate symmetry plane may also be `fixed` on its normal)
   Table1D value;                     ///< m (displacement), m/s (velocity), Pa (pressure, outward load) vs time s
+  std::array<double, 3> normal{};    ///< symmetry: unit normal of the plane (any orientation)
+  SourceRef normal_where;            ///< symmetry: where the normal is given
 };
 
 // ---------------------------------------------------------------- mold contact
 /// A rigid mold wall against the strand's outer surface (issue 5): node-to-polyline penalty contact with Coulomb
-/// friction and the gap-dependent heat transfer of paper eq. 28. 2D only (the polyline lies in the x-y plane).
+/// friction and the gap-dependent heat transfer of paper eq. 28. The polyline lies in the x-y plane;
+/// in 3D it is extruded along z (tested with a hex block pressed on it).
 struct ContactConfig {
   SourceRef where;
   std::string group;  ///< facet set of the strand surface that may touch the mold
@@ -135,7 +138,10 @@ struct ContactConfig {
 // ---------------------------------------------------------------- time control
 struct TimeControl {
   double end_time = 0.0;             ///< s
-  double target_dt = 0.0;            ///< s; > 0 switches variable mass scaling on to reach this step
+  /// s vs simulated time s: > 0 switches variable mass scaling on to reach this step. A schedule lets the step
+  /// grow once a shell carries the strain energy (all its values > 0).
+  Table1D target_dt{0.0};
+  bool mass_scaling() const { return target_dt.y().front() > 0.0; }
   double fixed_dt = 0.0;             ///< s; > 0 forces this step (no mass scaling); refused above a stability limit
   int mass_scaling_interval = 100;   ///< steps between recomputations of the scaled masses
   double safety_factor = 0.9;        ///< applied to every stability limit

@@ -3,6 +3,7 @@
 // material-point history, boundary conditions resolved to node/DOF lists. Built once by build_model() from a
 // validated Deck and a Mesh; nothing in it is resized during the time loop.
 #pragma once
+#include <array>
 #include <cstdint>
 #include <string>
 #include <variant>
@@ -110,6 +111,12 @@ struct Tie {
   int component = 0;
 };
 
+/// Mirror plane of any orientation: the nodes keep zero velocity (hence displacement) along `normal`.
+struct SymmetryPlane {
+  std::vector<std::int32_t> nodes;
+  std::array<double, 3> normal{};  ///< unit
+};
+
 struct PressureLoad {
   std::vector<std::int32_t> nodes;
   std::vector<double> area_normal;  ///< ∫ N_a n dA per entry (3 each), outward
@@ -155,6 +162,7 @@ struct Model {
   std::vector<SurfaceHeat> surface_heat;
   std::vector<KinematicBc> kinematic_bcs;
   std::vector<Tie> ties;
+  std::vector<SymmetryPlane> symmetry_planes;
   std::vector<PressureLoad> pressures;
   OutOfPlane out_of_plane;
 };

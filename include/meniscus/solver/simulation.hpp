@@ -79,6 +79,8 @@ class Simulation {
   double time() const { return time_; }
   long steps() const { return steps_; }
   double last_dt() const { return dt_prev_; }
+  /// The mass-scaling target step now (time.target_dt, a constant or a schedule in simulated time).
+  double target_dt() const { return deck_.time.target_dt(time_); }
   const EnergyAudit& energy() const { return energy_; }
   const MechanicsSums& last_mechanics() const { return sums_; }
   const StableStep& mechanical_limit() const { return mech_limit_; }   ///< without safety factor
