@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <map>
 #include <string>
 
 #include "meniscus/core/error.hpp"
@@ -35,9 +34,9 @@ double facet_area(const Mesh& mesh, const std::int32_t* fn) {
 
 }  // namespace
 
-MoldContact::MoldContact(const ContactConfig& c, const Mesh& mesh, const Model& model)
+MoldContact::MoldContact(const ContactConfig& c, const Mesh& mesh, const Model& model, SumShared sum_shared)
     : mold_temperature_(c.mold_temperature), friction_(c.friction), penalty_scale_(c.penalty_scale),
-      dim_(mesh.dim()) {
+      dim_(mesh.dim()), sum_shared_(std::move(sum_shared)) {
   const FacetSet* fs = mesh.find_facet_set(c.group);
   if (!fs) throw InputError(c.where.str() + ": no facet set '" + c.group + "' in the mesh for the contact");
   if (c.mold.size() < 2)
@@ -58,7 +57,8 @@ MoldContact::MoldContact(const ContactConfig& c, const Mesh& mesh, const Model& 
                       {c.taper_center[0], c.taper_center[1]}, centroid);
 
   const int nf = nodes_per_facet(mesh.kind);
-  std::map<std::int32_t, int> slot;
+  nodal_scratch_.assign(model.num_nodes, 0.0);
+  std::vector<double>& area = nodal_scratch_;  // this rank's partial ∫ N_a dA per local node
   for (std::size_t f = 0; f * nf < fs->facets_to_nodes.size(); ++f) {
     const std::int32_t* fn = &fs->facets_to_nodes[f * nf];
     const double A = facet_area(mesh, fn);
@@ -66,15 +66,17 @@ MoldContact::MoldContact(const ContactConfig& c, const Mesh& mesh, const Model& 
     if (b < 0) throw InputError(c.where.str() + ": facet of '" + c.group + "' bounds no cell of the model");
     const double depth = model.blocks[b].geometry.volume[cell] / A;
     for (int a = 0; a < nf; ++a) {
-      auto [it, fresh] = slot.try_emplace(fn[a], static_cast<int>(nodes_.size()));
-      if (fresh) {
-        nodes_.push_back(fn[a]);
-        area_.push_back(0.0);
-      }
-      area_[it->second] += A / nf;
-      facet_terms_.push_back({it->second, b, cell, A / nf / depth});
+      area[fn[a]] += A / nf;
+      facet_terms_.push_back({fn[a], b, cell, A / nf / depth});
     }
   }
+  if (sum_shared_) sum_shared_(area);
+  // The contact nodes of this rank: the surface nodes it owns, in increasing local (= global) order.
+  for (int i = 0; i < model.num_nodes; ++i)
+    if (area[i] > 0.0 && (model.node_owned.empty() || model.node_owned[i])) {
+      nodes_.push_back(i);
+      area_.push_back(area[i]);
+    }
   const std::size_t n = nodes_.size();
   stiffness_.assign(n, 0.0);
   gap_.assign(n, 1e300);
@@ -90,14 +92,16 @@ MoldContact::MoldContact(const ContactConfig& c, const Mesh& mesh, const Model& 
 }
 
 void MoldContact::update_stiffness(const Model& m) {
-  std::vector<double> k(nodes_.size(), 0.0);
+  std::vector<double>& k = nodal_scratch_;
+  std::fill(k.begin(), k.end(), 0.0);
   for (const Facet& t : facet_terms_) {
     const Block& b = m.blocks[t.block];
     if (b.lame_lambda.empty()) continue;
-    k[t.node_slot] += penalty_scale_ * (b.lame_lambda[t.cell] + 2.0 * b.lame_mu[t.cell]) * t.area_over_depth;
+    k[t.node] += penalty_scale_ * (b.lame_lambda[t.cell] + 2.0 * b.lame_mu[t.cell]) * t.area_over_depth;
   }
-  for (std::size_t i = 0; i < k.size(); ++i)
-    if (k[i] > 0.0) stiffness_[i] = k[i];
+  if (sum_shared_) sum_shared_(k);
+  for (std::size_t i = 0; i < nodes_.size(); ++i)
+    if (k[nodes_[i]] > 0.0) stiffness_[i] = k[nodes_[i]];
 }
 
 void MoldContact::add_penalty_masses(Model& m, double target_dt, double f) {
@@ -154,6 +158,12 @@ void MoldContact::load(const std::vector<char>& in, std::size_t& offset) {
   mold_.restore(head[0], {head[1], head[2]});
   sums_ = ContactSums{};
   sums_.friction_work = head[3];
+}
+
+void MoldContact::restore_mold(const std::array<double, 3>& state, double friction_work) {
+  mold_.restore(state[0], {state[1], state[2]});
+  sums_ = ContactSums{};
+  sums_.friction_work = friction_work;
 }
 
 double MoldContact::stable_step(const Model& m) const {
@@ -223,10 +233,11 @@ double MoldContact::add_heat(const Model& m, double t, std::vector<double>& heat
   return total;
 }
 
-std::vector<MoldContact> make_mold_contacts(const Deck& deck, const Mesh& mesh, const Model& model) {
+std::vector<MoldContact> make_mold_contacts(const Deck& deck, const Mesh& mesh, const Model& model,
+                                            const SumShared& sum_shared) {
   std::vector<MoldContact> out;
   out.reserve(deck.contacts.size());
-  for (const ContactConfig& c : deck.contacts) out.emplace_back(c, mesh, model);
+  for (const ContactConfig& c : deck.contacts) out.emplace_back(c, mesh, model, sum_shared);
   return out;
 }
 

@@ -13,7 +13,7 @@
 namespace meniscus {
 namespace {
 
-constexpr char magic[8] = {'M', 'N', 'S', 'C', 'K', 'P', 'T', '3'};
+constexpr char magic[8] = {'M', 'N', 'S', 'C', 'K', 'P', 'T', '4'};
 constexpr int node_row = 15;  // u v a f (3 each), mass, T, H
 constexpr int cell_row = 10;  // stress (6), λ, μ, scaled density, liquid
 
@@ -98,11 +98,26 @@ void Simulation::write_checkpoint(const std::filesystem::path& file) const {
         },
         b.material);
   }
-  // Mold contact: each rank's exact state (friction, mold translation) as one blob, in rank order. A restart
-  // on the same number of ranks reloads it exactly; on another number the molds are re-set at the restart time.
-  std::vector<char> contact_blob;
-  for (const MoldContact& c : contacts_) c.save(contact_blob);
-  const std::vector<std::vector<char>> contact_blobs = gather_blobs(comm_, contact_blob);
+  // Mold contact, in global numbering like the nodes: per contact the mold state and the total friction work, then
+  // one row per global node (a flag, 1 for a contact node, and its state), so any rank count restarts exactly.
+  constexpr int crow = MoldContact::node_state_width + 1;
+  std::vector<std::array<double, 4>> contact_heads;
+  std::vector<std::vector<char>> contact_rows;
+  for (const MoldContact& c : contacts_) {
+    std::vector<double> state, cr;
+    c.save_node_state(state);
+    std::vector<std::int64_t> cid;
+    for (std::size_t k = 0; k < c.nodes().size(); ++k) {
+      cr.push_back(1.0);
+      cr.insert(cr.end(), state.begin() + k * MoldContact::node_state_width,
+                state.begin() + (k + 1) * MoldContact::node_state_width);
+      cid.push_back(dist_.node_global[c.nodes()[k]]);
+    }
+    const std::array<double, 3> mold = c.mold_state();
+    contact_heads.push_back({mold[0], mold[1], mold[2], comm_.sum(c.sums().friction_work)});
+    contact_rows.push_back(gather_rows(comm_, {reinterpret_cast<const char*>(cr.data()), cr.size() * 8}, crow * 8, cid,
+                                       mesh_.num_nodes()));
+  }
   if (!comm_.is_root()) return;
   const Scalars sc{time_, dt_prev_, dt_nominal_, steps_, steps_since_scaling_, thermal_substeps_, enthalpy0_,
                    ke_checkpoint_, added_mass_ratio_, initial_limit_, mech_limit_.dt, thermal_limit_.dt, sums_.gps_force,
@@ -118,9 +133,9 @@ void Simulation::write_checkpoint(const std::filesystem::path& file) const {
     for (std::size_t k = 0; k < nt; ++k) put(os, tie_force_[k]), put(os, tie_mass_[k]);
     put_bytes(os, nodes);
     for (std::size_t b = 0; b < cells.size(); ++b) put_bytes(os, cells[b]), put_bytes(os, states[b]);
-    const std::uint64_t ranks = contact_blobs.size();
-    put(os, ranks);
-    for (const auto& blob : contact_blobs) put_bytes(os, blob);
+    const std::uint64_t nc = contacts_.size();
+    put(os, nc);
+    for (std::size_t k = 0; k < nc; ++k) put(os, contact_heads[k]), put_bytes(os, contact_rows[k]);
     if (!os) throw InputError("cannot write checkpoint " + tmp.string());
   }
   std::filesystem::rename(tmp, file);
@@ -183,21 +198,28 @@ void Simulation::read_checkpoint(const std::filesystem::path& file) {
         },
         b.material);
   }
-  // Mold contact state (see write_checkpoint).
-  std::uint64_t ranks = 0;
-  in.get(ranks);
-  std::vector<char> mine;
-  for (std::uint64_t r = 0; r < ranks; ++r) {
-    std::uint64_t n = 0;
-    in.get(n);
-    std::vector<char> blob = in.bytes_of(n);
-    if (static_cast<int>(r) == comm_.rank()) mine = std::move(blob);
-  }
-  if (ranks == static_cast<std::uint64_t>(comm_.size())) {
-    std::size_t offset = 0;
-    for (MoldContact& c : contacts_) c.load(mine, offset);
-  } else {
-    for (MoldContact& c : contacts_) c.restart_at(time_);
+  // Mold contact state (see write_checkpoint): the rows of this rank's contact nodes.
+  std::uint64_t nc = 0;
+  in.get(nc);
+  if (nc != contacts_.size()) throw InputError(file.string() + ": checkpoint does not match this deck (contacts)");
+  constexpr int crow = MoldContact::node_state_width + 1;
+  for (MoldContact& c : contacts_) {
+    std::array<double, 4> head{};
+    in.get(head);
+    const std::vector<char> rows = in.bytes(static_cast<std::uint64_t>(mesh_.num_nodes()) * crow * 8);
+    std::vector<double> state;
+    for (int node : c.nodes()) {
+      double r[crow];
+      std::memcpy(r, &rows[static_cast<std::size_t>(dist_.node_global[node]) * crow * 8], sizeof r);
+      if (r[0] != 1.0)
+        throw InputError(file.string() + ": checkpoint does not match this deck (node " +
+                         std::to_string(mesh_.node_source_ids.empty() ? dist_.node_global[node]
+                                                                      : mesh_.node_source_ids[dist_.node_global[node]]) +
+                         " is not a contact node there)");
+      state.insert(state.end(), r + 1, r + crow);
+    }
+    c.restore_mold({head[0], head[1], head[2]}, comm_.is_root() ? head[3] : 0.0);  // the total counted once
+    c.load_node_state(state);
   }
 }
 

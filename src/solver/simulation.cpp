@@ -76,7 +76,8 @@ void Simulation::initialize() {
   sums_ = MechanicsSums{};
   compute_internal_forces(m, 0.0, deck_.time.bulk_viscosity, sums_);
   commit_material_states(m);
-  contacts_ = make_mold_contacts(deck_, local_mesh_, m);  // penalty stiffness from the cells' moduli
+  // Penalty stiffness from the cells' moduli; areas and stiffnesses summed over the ranks sharing a node.
+  contacts_ = make_mold_contacts(deck_, local_mesh_, m, [this](std::vector<double>& v) { dist_.halo.sum(v, 1); });
   const TimeControl& tc = deck_.time;
   // The limit of a model whose cells all start liquid (skipped) is infinite at t = 0, yet the first step
   // solidifies the chilled cells. Evaluate every cell once as if active: that limit caps natural steps until

@@ -1,12 +1,16 @@
 // SPDX-License-Identifier: MIT
 // compare_results A.h5 B.h5 TOL [last]: every step of A must exist in B at the same time, with every dataset equal
-// to within TOL relative to the dataset's largest magnitude (TOL = 0: bit for bit). With `last`, only the last
-// step of each file is compared (a restarted run holds only the steps after its restart). Exit 0 when they agree.
+// to within TOL relative to the dataset's largest magnitude (TOL = 0: bit for bit). TOL is a number, optionally
+// followed by per-dataset values: "1e-12,stress=1e-6,gap=1e-8". With `last`, only the last
+// step of each file is compared (a restarted run holds only the steps after its restart). /mesh must agree bit for
+// bit (every rank writes its slab of it). Exit 0 when they agree.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <map>
+#include <sstream>
 #include <string>
 
 #include "meniscus/io/h5_read.hpp"
@@ -18,7 +22,18 @@ int main(int argc, char** argv) {
   }
   const bool last_only = argc == 5 && std::string(argv[4]) == "last";
   const std::string a = argv[1], b = argv[2];
-  const double tol = std::atof(argv[3]);
+  double tol = 0.0;
+  std::map<std::string, double> field_tol;
+  {
+    std::stringstream list(argv[3]);
+    std::string item;
+    for (bool first = true; std::getline(list, item, ','); first = false) {
+      const auto eq = item.find('=');
+      if (first && eq == std::string::npos) tol = std::atof(item.c_str());
+      else if (eq != std::string::npos) field_tol[item.substr(0, eq)] = std::atof(item.c_str() + eq + 1);
+      else return std::fprintf(stderr, "compare_results: bad tolerance item '%s'\n", item.c_str()), 2;
+    }
+  }
   try {
     auto steps_a = meniscus::list_group(a, "/steps"), steps_b = meniscus::list_group(b, "/steps");
     if (last_only && !steps_a.empty() && !steps_b.empty()) {
@@ -58,8 +73,10 @@ int main(int argc, char** argv) {
         }
         const double rel = scale > 0.0 ? diff / scale : diff;
         worst = std::max(worst, rel);
-        if (rel > tol) {
-          std::fprintf(stderr, "%s/%s: max difference %.3e relative (tolerance %.1e)\n", g.c_str(), d.c_str(), rel, tol);
+        const auto ft = field_tol.find(d);
+        const double limit = ft == field_tol.end() ? tol : ft->second;
+        if (rel > limit) {
+          std::fprintf(stderr, "%s/%s: max difference %.3e relative (tolerance %.1e)\n", g.c_str(), d.c_str(), rel, limit);
           return 1;
         }
       }

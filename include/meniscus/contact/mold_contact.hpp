@@ -10,9 +10,14 @@
 // Heat: Q_a = h_g(d_a, T_a, T_m) (T_m − T_a) A_a with d_a = max(g_a, 0) from the last mechanical update.
 // Stability: a spring k on a node of mass m needs Δt ≤ 2/√(k/m); the penalty masses m_a = k_a (Δt/(2f))² added
 // to the element-scaled masses keep ω Δt ≤ 2f, since (K_e + k)/(m_e + m_c) ≤ max(K_e/m_e, k/m_c).
+// Partitions: A_a and k_a are sums over facets that may lie on several ranks; they are summed across ranks
+// (sum_shared) and only the node's owner evaluates its contact, with the full values, exactly as a serial run
+// does. Its force, heat and penalty mass then enter the halo sums as the owner's partial, so the results do not
+// depend on the rank count (friction included: it sees the whole normal force).
 #pragma once
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "meniscus/contact/gap_conductance.hpp"
@@ -32,9 +37,13 @@ struct ContactSums {
   int nodes_in_contact = 0;
 };
 
+/// Sums a nodal field (one value per local node) over the ranks that share each node; identity in serial.
+using SumShared = std::function<void(std::vector<double>&)>;
+
 class MoldContact {
  public:
-  MoldContact(const ContactConfig& config, const Mesh& mesh, const Model& model);
+  /// `mesh` and `model` are this rank's; model.node_owned marks the nodes whose contact this rank evaluates.
+  MoldContact(const ContactConfig& config, const Mesh& mesh, const Model& model, SumShared sum_shared = {});
 
   /// Penalty normal force and Coulomb friction at time t (u at t, v at t − dt/2) added into f [node*3+d]. Moves
   /// the mold from its last time to t first. Updates the per-node gap used by add_heat.
@@ -43,6 +52,7 @@ class MoldContact {
   double add_heat(const Model& model, double t, std::vector<double>& heat) const;
 
   /// Recomputes k_a from the blocks' current tangent moduli (keeps the old value where a cell gives none).
+  /// Collective when partitioned (one nodal sum across ranks).
   void update_stiffness(const Model& model);
   /// Adds the penalty masses k_a (Δt/(2f))² to model.mass (this rank's partial sums, like the cell masses). Call
   /// right after compute_scaled_masses(), before the halo sum and conserve_momentum(); it calls update_stiffness.
@@ -67,6 +77,11 @@ class MoldContact {
   /// differs (another mesh or decomposition). For N → M ranks use the node rows with global node ids instead.
   void save(std::vector<char>& out) const;
   void load(const std::vector<char>& in, std::size_t& offset);
+  /// The mold's state for a checkpoint in global numbering: its time and translation (x, y). The node rows
+  /// (save_node_state) go with global node ids, so that any rank count restarts exactly.
+  std::array<double, 3> mold_state() const { return {mold_.time(), mold_.translation()[0], mold_.translation()[1]}; }
+  /// Restores the mold state and this rank's share of the friction work; then load_node_state.
+  void restore_mold(const std::array<double, 3>& state, double friction_work);
 
   const std::vector<std::int32_t>& nodes() const { return nodes_; }
   const std::vector<double>& gap() const { return gap_; }            ///< m per contact node (> 0 open)
@@ -84,14 +99,16 @@ class MoldContact {
   Table1D mold_temperature_;
   double friction_ = 0.1, penalty_scale_ = 1.0;
   int dim_ = 2;
-  std::vector<std::int32_t> nodes_;   ///< unique strand-surface nodes
-  std::vector<double> area_;          ///< ∫ N_a dA
+  SumShared sum_shared_;
+  std::vector<std::int32_t> nodes_;   ///< unique strand-surface nodes that this rank owns
+  std::vector<double> area_;          ///< ∫ N_a dA over every rank's facets
   struct Facet {
-    int node_slot;  ///< index into nodes_
+    int node;  ///< local node of this rank's facet (owned or not)
     int block, cell;
     double area_over_depth;  ///< A_{a,f} / h_c: m in 3D, dimensionless in 2D (per unit thickness)
   };
   std::vector<Facet> facet_terms_;
+  std::vector<double> nodal_scratch_;  ///< one value per local node, for the sums across ranks
   std::vector<double> stiffness_;     ///< k_a, N/m
   std::vector<double> gap_, pressure_;
   std::vector<double> friction_force_;  ///< f_t per node, 3 components
@@ -99,6 +116,7 @@ class MoldContact {
 };
 
 /// One MoldContact per [[contact]] of the deck.
-std::vector<MoldContact> make_mold_contacts(const Deck& deck, const Mesh& mesh, const Model& model);
+std::vector<MoldContact> make_mold_contacts(const Deck& deck, const Mesh& mesh, const Model& model,
+                                            const SumShared& sum_shared = {});
 
 }  // namespace meniscus
