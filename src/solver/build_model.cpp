@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <map>
 
 #include "meniscus/core/error.hpp"
 #include "meniscus/element/shape.hpp"
@@ -195,6 +196,7 @@ Model build_model(const Deck& deck, const Mesh& mesh) {
       m.surface_heat.push_back(std::move(sh));
     }
   }
+  std::map<int, std::vector<std::array<double, 3>>> skew_normals;  // node → normals of its skew planes
   for (const auto& bc : deck.mechanical_bcs) {
     if (bc.kind == MechanicalBcKind::pressure) {
       PressureLoad p;
@@ -218,7 +220,7 @@ Model build_model(const Deck& deck, const Mesh& mesh) {
         }
         m.kinematic_bcs.push_back(std::move(k));
       } else {
-        m.symmetry_planes.push_back(SymmetryPlane{ns.nodes, bc.normal});
+        for (int node : ns.nodes) skew_normals[node].push_back(bc.normal);
       }
       continue;
     }
@@ -241,6 +243,24 @@ Model build_model(const Deck& deck, const Mesh& mesh) {
   // 2D: the z components do not exist; keep them constrained at zero.
   if (m.dim == 2)
     for (int i = 0; i < m.num_nodes; ++i) m.dof_constrained[static_cast<std::size_t>(i) * 3 + 2] = 1;
+  // Skew mirror planes, per node: Gram–Schmidt of the normals against the node's constrained axes and each other.
+  for (const auto& [node, normals] : skew_normals) {
+    SkewConstraint c;
+    c.node = node;
+    for (std::array<double, 3> q : normals) {
+      for (int d = 0; d < 3; ++d)
+        if (m.dof_constrained[static_cast<std::size_t>(node) * 3 + d]) q[d] = 0.0;
+      for (int k = 0; k < c.count; ++k) {
+        const double qk = q[0] * c.q[k][0] + q[1] * c.q[k][1] + q[2] * c.q[k][2];
+        for (int d = 0; d < 3; ++d) q[d] -= qk * c.q[k][d];
+      }
+      const double len = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2]);
+      if (len < 1e-9) continue;  // already implied by the other constraints
+      for (int d = 0; d < 3; ++d) q[d] /= len;
+      c.q[c.count++] = q;
+    }
+    if (c.count > 0) m.skew_constraints.push_back(c);
+  }
   return m;
 }
 

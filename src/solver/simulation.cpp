@@ -179,15 +179,18 @@ double Simulation::choose_step(double dt_max) {
 }
 
 namespace {
-/// w ← w − (w·n) n at the nodes of every skew mirror plane (lumped masses are isotropic, so projecting the
-/// acceleration is the constrained solution of M a = f with a·n = 0).
+/// w ← w − Σ (w·q) q at the nodes on skew mirror planes (lumped masses are isotropic, so projecting the
+/// acceleration is the constrained solution of M a = f with a·n = 0; the q are orthogonal to the node's fixed
+/// axes, so those components stay zero).
 void project_onto_symmetry_planes(const Model& m, std::vector<double>& w) {
-  for (const SymmetryPlane& p : m.symmetry_planes)
-    for (int node : p.nodes) {
-      double* x = &w[static_cast<std::size_t>(node) * 3];
-      const double wn = x[0] * p.normal[0] + x[1] * p.normal[1] + x[2] * p.normal[2];
-      for (int d = 0; d < 3; ++d) x[d] -= wn * p.normal[d];
+  for (const SkewConstraint& c : m.skew_constraints) {
+    double* x = &w[static_cast<std::size_t>(c.node) * 3];
+    for (int k = 0; k < c.count; ++k) {
+      const auto& q = c.q[k];
+      const double wq = x[0] * q[0] + x[1] * q[1] + x[2] * q[2];
+      for (int d = 0; d < 3; ++d) x[d] -= wq * q[d];
     }
+  }
 }
 }  // namespace
 

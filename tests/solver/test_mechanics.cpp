@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 #include <filesystem>
 
 #include "meniscus/core/error.hpp"
@@ -121,6 +122,39 @@ TEST(Mechanics, FreeBodyHeatedUniformlyExpandsWithoutStress) {
       EXPECT_NEAR(sim.model().out_of_plane.strain, strain, 2e-3 * strain);
     }
   }
+}
+
+TEST(Mechanics, SkewMirrorPlaneOnAFixedNodeActsAsThePinBothImply) {
+  // A free 2D body held by `fixed` x on xmin and a skew mirror plane, normal (1, −1), on the corner node at the
+  // origin. The corner has u_x = 0 (fixed) and u_x = u_y (mirror): both hold only if it does not move, so the run
+  // must be the one with that node pinned (fixed x and y), bit for bit, whatever the order of the conditions.
+  test::SimpleMaterial sm;
+  sm.expansion = 1.5e-5;
+  auto run = [&](std::vector<MechanicalBc> bcs) {
+    Deck deck = test::make_deck(test::make_material(sm), Integration::reduced, PlaneMode::generalized_plane_strain);
+    deck.mechanical_bcs = std::move(bcs);
+    deck.thermal_bcs = {ramp_temperature("ymin", 0.1, 0.0, 100.0), ramp_temperature("ymax", 0.1, 0.0, 100.0)};
+    deck.initial.temperature = 0.0;
+    deck.time.end_time = 0.2;
+    deck.time.target_dt = Table1D(2e-5);
+    auto sim = std::make_unique<Simulation>(deck, box(2, 8, 1, 1, 0.08, 0.01, 1.0), Communicator::world());
+    sim->initialize();
+    run_to(*sim, 0.2);
+    return sim;
+  };
+  MechanicalBc mirror;
+  mirror.group = "origin";
+  mirror.kind = MechanicalBcKind::symmetry;
+  mirror.normal = {1.0 / std::sqrt(2.0), -1.0 / std::sqrt(2.0), 0.0};
+  const auto skew = run({mirror, test::fixed("xmin", true, false)});  // the mirror first: order must not matter
+  const auto pin = run({test::fixed("xmin", true, false), test::fixed("origin", false, true)});
+  ASSERT_EQ(skew->model().skew_constraints.size(), 1u);
+  EXPECT_EQ(skew->model().u, pin->model().u);
+  EXPECT_EQ(skew->cell_stress(), pin->cell_stress());
+  double ux_end = 0.0;
+  for (int i = 0; i < skew->model().num_nodes; ++i)
+    if (std::abs(skew->model().x[i * 3] - 0.08) < 1e-12) ux_end = skew->model().u[i * 3];
+  EXPECT_NEAR(ux_end, sm.expansion * 100.0 * 0.08, 2e-3 * sm.expansion * 100.0 * 0.08) << "free expansion along x";
 }
 
 namespace {

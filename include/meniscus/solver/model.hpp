@@ -111,10 +111,13 @@ struct Tie {
   int component = 0;
 };
 
-/// Mirror plane of any orientation: the nodes keep zero velocity (hence displacement) along `normal`.
-struct SymmetryPlane {
-  std::vector<std::int32_t> nodes;
-  std::array<double, 3> normal{};  ///< unit
+/// A node on one or more mirror planes of any orientation: its velocity (hence displacement) has no component
+/// along the directions q[0..count), the planes' normals made orthonormal and orthogonal to the node's
+/// constrained coordinate axes (which are zero already), so that every constraint on the node holds at once.
+struct SkewConstraint {
+  std::int32_t node = 0;
+  int count = 0;
+  std::array<std::array<double, 3>, 3> q{};
 };
 
 struct PressureLoad {
@@ -162,7 +165,7 @@ struct Model {
   std::vector<SurfaceHeat> surface_heat;
   std::vector<KinematicBc> kinematic_bcs;
   std::vector<Tie> ties;
-  std::vector<SymmetryPlane> symmetry_planes;
+  std::vector<SkewConstraint> skew_constraints;  ///< nodes on `symmetry` planes that are not coordinate planes
   std::vector<PressureLoad> pressures;
   OutOfPlane out_of_plane;
 };
