@@ -87,7 +87,7 @@ MoldContact::MoldContact(const ContactConfig& c, const Mesh& mesh, const Model& 
   // Initial gaps, so that add_heat before the first add_forces sees the real interface.
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t k = static_cast<std::size_t>(nodes_[i]) * 3;
-    gap_[i] = mold_.closest(model.x[k] + model.u[k], model.x[k + 1] + model.u[k + 1]).gap;
+    gap_[i] = mold_.closest(model.x[k], model.x[k + 1], model.u[k], model.u[k + 1]).gap;
   }
 }
 
@@ -179,7 +179,7 @@ void MoldContact::add_forces(const Model& m, double t, double dt, std::vector<do
   s.friction_work = sums_.friction_work;
   for (std::size_t i = 0; i < nodes_.size(); ++i) {
     const std::size_t k = static_cast<std::size_t>(nodes_[i]) * 3;
-    const MoldPoint p = mold_.closest(m.x[k] + m.u[k], m.x[k + 1] + m.u[k + 1]);
+    const MoldPoint p = mold_.closest(m.x[k], m.x[k + 1], m.u[k], m.u[k + 1]);
     gap_[i] = p.gap;
     double* ft = &friction_force_[i * 3];
     if (p.gap >= 0.0) {

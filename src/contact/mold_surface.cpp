@@ -63,7 +63,10 @@ void MoldSurface::restore(double t, std::array<double, 2> translation) {
   update_vertices();
 }
 
-MoldPoint MoldSurface::closest(double x, double y) const {
+MoldPoint MoldSurface::closest(double x, double y) const { return closest(x, y, 0.0, 0.0); }
+
+MoldPoint MoldSurface::closest(double X, double Y, double ux, double uy) const {
+  const double x = X + ux, y = Y + uy;
   Projection best;
   for (std::size_t i = 0; i + 1 < current_.size(); ++i) {
     const auto& a = current_[i];
@@ -83,7 +86,9 @@ MoldPoint MoldSurface::closest(double x, double y) const {
   // Segment normal (left of the walking direction, flipped to the strand side).
   double nx = -sign_ * ey / len, ny = sign_ * ex / len;
   const double cx = a[0] + best.s * ex, cy = a[1] + best.s * ey;
-  double gap = (x - cx) * nx + (y - cy) * ny;
+  // g = (x − a)·n (e ⟂ n), with the reference part and the displacement part kept apart: X + u rounds to the ulp
+  // of X (7e-18 m at 60 mm), which a 1e11 N/m² penalty turns into forces far above the round-off of u itself.
+  double gap = (nx * (X - a[0]) + ny * (Y - a[1])) + (nx * ux + ny * uy);
   const bool at_vertex = (best.s <= 0.0 && best.segment > 0) ||
                          (best.s >= 1.0 && best.segment + 2 < static_cast<int>(current_.size()));
   const double dist = std::sqrt(best.distance2);

@@ -99,9 +99,9 @@ TEST(Billet, ShortRunClosesTheHeatBalanceAndTheMoldCarriesTheFerrostaticLoad) {
 
 // The octant (a skew mirror plane on x = y) against the quarter (two octants, mirror images on a symmetric mesh):
 // the quarter's solution is symmetric, so it satisfies the octant's constraint, and both must give the same fields
-// where they overlap. Measured over 0.1 s at the case's 35 µs step: T to 2e-15, u to 3e-11, σ to 3e-8 of their
-// largest values (round-off amplified by the stiff penalty contact and the near-zero-strength liquid; at a
-// 100 µs step, where the all-liquid slice is far from quasi-static, the amplification reaches 1e-5).
+// where they overlap. Measured over 0.1 s at the case's 35 µs step: T to 2e-15, u to 2e-13, σ to 7e-11 of their
+// largest values (the liquid's stress is its bulk modulus times a small difference of total and thermal strain,
+// so it carries the round-off of u a thousandfold).
 TEST(Billet, OctantWithADiagonalMirrorPlaneMatchesTheQuarter) {
   const std::vector<std::string> common;  // the case as it is (its step), stopped at 0.1 s
   std::vector<std::string> quarter = common;
@@ -154,8 +154,8 @@ TEST(Billet, OctantWithADiagonalMirrorPlaneMatchesTheQuarter) {
     }
   }
   EXPECT_LT(dT, 1e-12 * Tmax);
-  EXPECT_LT(dU, 1e-8 * Umax);
-  EXPECT_LT(dS, 1e-5 * Smax);
+  EXPECT_LT(dU, 1e-11 * Umax);
+  EXPECT_LT(dS, 1e-8 * Smax);
   EXPECT_LT(along_normal, 1e-15 * Umax) << "the diagonal nodes must move along the mirror plane";
   EXPECT_GT(Smax, 1e3) << "the comparison needs a stressed shell";
   std::printf("octant vs quarter at 0.1 s: dT %.2e of %.0f C, du %.2e of %.3g m, dsigma %.2e of %.3g Pa\n", dT, Tmax,

@@ -2,6 +2,8 @@
 // Gap heat transfer (paper eq. 28) and the mold polyline geometry against hand-computed values.
 #include <gtest/gtest.h>
 
+#include <array>
+
 #include <cmath>
 
 #include "meniscus/contact/gap_conductance.hpp"
@@ -63,6 +65,18 @@ TEST(MoldSurface, SignedGapAndNormalOnFlatWalls) {
   // The orientation comes from the strand-side point, not from the vertex order.
   const MoldSurface r({{-1.0, 1.0}, {1.0, 1.0}, {1.0, -1.0}}, Table1D(0.0), Table1D(0.0), 0.0, 0.0, {0, 0}, {0, 0});
   EXPECT_NEAR(r.closest(0.9, 0.0).gap, 0.1, 1e-14);
+}
+
+TEST(MoldSurface, GapFromReferenceAndDisplacementKeepsTheDisplacementsLastBits) {
+  // A node on the x = 1 wall pushed into it by 1e-20 m: X + u rounds back to X (the ulp of 1 is 2.2e-16), so a gap
+  // from the current position sees nothing, while (X − a)·n + u·n is exactly the penetration. A penalty of
+  // 1e11 N/m would turn that lost ulp into forces far above the round-off of u.
+  const MoldSurface s = square_corner();
+  EXPECT_EQ(s.closest(1.0 + 1e-20, 0.3).gap, 0.0);
+  EXPECT_EQ(s.closest(1.0, 0.3, 1e-20, 0.0).gap, -1e-20);
+  // Elsewhere both forms agree to round-off.
+  for (const auto& [x, y, ux, uy] : {std::array<double, 4>{0.9, 0.0, 1e-4, -2e-5}, {0.3, 0.7, 2e-5, 0.01}})
+    EXPECT_NEAR(s.closest(x, y, ux, uy).gap, s.closest(x + ux, y + uy).gap, 1e-15);
 }
 
 TEST(MoldSurface, ConvexCornerGapIsTheDistanceToTheVertex) {

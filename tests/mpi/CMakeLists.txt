@@ -13,14 +13,14 @@ meniscus_rank_test(mpi_rank_invariance_weiner_boley_2d ${PROJECT_SOURCE_DIR}/cas
                    --set time.end=1.0 --set "output.times=[0.5,1.0]")
 meniscus_rank_test(mpi_rank_invariance_weiner_boley_3d ${PROJECT_SOURCE_DIR}/cases/weiner_boley_3d.toml
                    --set time.end=0.5 --set "output.times=[0.25,0.5]")
-# The billet octant with mold contact, friction, gap heat and the skew mirror plane. Temperatures stay at 1e-12;
-# the mechanical fields carry the shared-node round-off (partials added in rank order, not in the serial cell
-# order) amplified by the stiff penalty contact: measured 4e-11 (u), 2e-10 (gap), 6e-8 (σ), 8e-8 (pressure) at
-# 0.2 s on 2 ranks, hence the per-field limits (a contact force counted twice at a cut would differ by O(1)).
+# The billet octant with mold contact, friction, gap heat and the skew mirror plane. T, u and the gap hold 1e-12
+# (measured 1.5e-16, 1.2e-14, 7e-14 at 0.1 s on 2-4 ranks). Stress and contact pressure reach 5e-12: in the
+# liquid, σ = K (ε − ε_th) is a small difference of strains 100 times larger, so it carries the round-off of u
+# (shared-node partials are added in rank order, not in the serial cell order) amplified; their limit is 1e-10.
 meniscus_rank_test(mpi_rank_invariance_billet ${PROJECT_SOURCE_DIR}/cases/billet.toml
                    --set time.end=0.1 --set "output.times=[0.05,0.1]")
 set_tests_properties(mpi_rank_invariance_billet PROPERTIES ENVIRONMENT
-                     "RANK_TOL=1e-12,displacement=1e-9,gap=1e-8,stress=1e-6,contact_pressure=1e-6")
+                     "RANK_TOL=1e-12,stress=1e-10,contact_pressure=1e-10")
 
 # Block row redistribution for the output slabs, on 1 and 3 ranks.
 meniscus_add_test(NAME test_row_blocks SOURCES test_row_blocks.cpp LIBS meniscus_parallel LABELS mpi)

@@ -43,6 +43,9 @@ class MoldSurface {
   void restore(double time, std::array<double, 2> translation);
 
   MoldPoint closest(double x, double y) const;
+  /// The same for the point X + u, with g = (X − a)·n + u·n summed in that order: the gap keeps the last bits of
+  /// the displacement (a gap from X + u would only resolve the ulp of X).
+  MoldPoint closest(double X, double Y, double ux, double uy) const;
   const std::vector<std::array<double, 2>>& vertices() const { return current_; }
 
  private:
