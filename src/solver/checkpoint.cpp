@@ -4,6 +4,7 @@
 // Values are raw doubles (native endianness): a restart continues bit for bit.
 #include <cstring>
 #include <fstream>
+#include <string>
 #include <type_traits>
 
 #include "meniscus/core/error.hpp"
@@ -146,7 +147,10 @@ void Simulation::read_checkpoint(const std::filesystem::path& file) {
   if (!in.is) throw InputError(file.string() + ": cannot open checkpoint");
   char head[8];
   in.is.read(head, sizeof head);
-  if (!in.is || std::memcmp(head, magic, sizeof magic) != 0) throw InputError(file.string() + ": not a Meniscus checkpoint");
+  if (!in.is || std::memcmp(head, magic, sizeof magic - 1) != 0) throw InputError(file.string() + ": not a Meniscus checkpoint");
+  if (head[7] != magic[7])
+    throw InputError(file.string() + ": checkpoint format " + std::string(1, head[7]) + " of another Meniscus version (this one reads format " +
+                     std::string(1, magic[7]) + "); rerun from the start or restart with that version");
   Model& m = model_;
   Scalars sc;
   in.get(sc);

@@ -44,4 +44,10 @@ for t in 0.3 0.4; do
   [[ -n $a && -n $c ]] || { fail "no probe output at t = $t s in A ('$a') or C ('$c')"; continue; }
   cmp -s "$a" "$c" || fail "probe at t = $t s: $a and $c differ"
 done
+# A checkpoint of another format version is refused with exit 2, saying so, and nothing is written.
+mkdir -p OLD && { printf 'MNSCKPT3'; head -c 64 B/checkpoint.bin | tail -c 56; } > OLD/checkpoint.bin
+"$MENISCUS" run "$deck" -q "${set_args[@]}" --restart OLD -o D >D.out 2>D.err
+expect_rc 2 $? "run D (--restart from an old-format checkpoint)"
+grep -q "checkpoint format 3 of another Meniscus version" D.err || fail "run D's message: $(cat D.err)"
+[[ ! -e D ]] || fail "run D wrote D/"
 finish
