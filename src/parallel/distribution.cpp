@@ -81,11 +81,12 @@ Halo::Halo(const Communicator& comm, std::span<const std::int64_t> local_to_glob
 }
 
 void Halo::begin(const std::vector<double>& field, int comps) {
-  if (neighbours_.empty()) return;
+  // The pairing is checked on one rank too, so a misuse shows in serial runs and tests, not only under mpirun.
   if (in_flight_ != 0 || comps < 1 || comps > max_components)
     throw std::logic_error("Halo::begin: an exchange is already in flight, or " + std::to_string(comps) +
                            " components exceed the buffers");
   in_flight_ = comps;
+  if (neighbours_.empty()) return;
   const std::size_t nn = neighbours_.size();
   // Receives first, so a neighbour's early send finds its buffer posted.
   for (std::size_t k = 0; k < nn; ++k) {
@@ -102,9 +103,12 @@ void Halo::begin(const std::vector<double>& field, int comps) {
 }
 
 void Halo::finish(std::vector<double>& field, int comps) {
-  if (neighbours_.empty()) return;
   if (in_flight_ != comps)
     throw std::logic_error("Halo::finish: no exchange of " + std::to_string(comps) + " components was begun");
+  if (neighbours_.empty()) {
+    in_flight_ = 0;
+    return;
+  }
   const std::size_t nn = neighbours_.size();
   // The totals need only the receives; the sends are waited for afterwards (their buffers are reused by the
   // next begin), so a rank does not stall on a neighbour that has not reached its finish yet.

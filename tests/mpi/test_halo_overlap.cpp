@@ -209,13 +209,14 @@ TEST(HaloOverlap, SplitAssemblyEqualsSerialAndCopiesAgreeBitForBit) {
 }
 
 TEST(HaloOverlap, OneExchangeAtATime) {
+  // The pairing rules hold on any rank count (on one rank the exchange itself is empty).
   Split s = make_split(2, 9, true);
-  if (s.dist.halo.empty()) GTEST_SKIP() << "one rank: nothing is exchanged";
   std::vector<double> f(static_cast<std::size_t>(s.model.num_nodes) * 3, 1.0);
   s.dist.halo.begin(f, 3);
   EXPECT_THROW(s.dist.halo.begin(f, 3), std::logic_error);
   EXPECT_THROW(s.dist.halo.finish(f, 1), std::logic_error);
   s.dist.halo.finish(f, 3);
+  EXPECT_THROW(s.dist.halo.finish(f, 3), std::logic_error) << "finish without begin";
   EXPECT_THROW(s.dist.halo.begin(f, 4), std::logic_error);
 }
 
