@@ -13,7 +13,7 @@ import h5py
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(__file__))
-from plot_billet import SOLIDUS, isotherm_depth  # noqa: E402
+from plot_billet import SOLIDUS, isotherm_depth, shell_lines  # noqa: E402
 
 
 def load(run):
@@ -27,11 +27,8 @@ def main():
     if Xa.shape != Xb.shape or np.abs(Xa - Xb).max() > 1e-12:
         sys.exit("the runs are on different meshes")
     x, y = Xa[:, 0], Xa[:, 1]
-    face = np.where(np.abs(x) < 1e-12)[0]
-    face = face[np.argsort(-y[face])]
-    diag = np.where(np.abs(x - y) < 1e-9)[0]
-    diag = diag[np.argsort(-x[diag])]
-    lines = (("face centre", face, y[face]), ("corner diagonal", diag, np.hypot(x[diag], y[diag])))
+    (face, rf), (diag, rd) = shell_lines(x, y)
+    lines = (("face centre", face, rf), ("corner diagonal", diag, rd))
     times = sorted(t for t in set(a) & set(b) if t >= 2.0)
     if not times:
         sys.exit("no common output time from 2 s on")

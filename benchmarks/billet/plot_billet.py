@@ -31,6 +31,15 @@ def isotherm_depth(pos, temps, iso):
     return pos[0] - pos[-1]
 
 
+def shell_lines(x, y):
+    """The face-centre line (x = 0) and the corner diagonal (x = y), outer node first: (nodes, radial position)."""
+    face = np.where(np.abs(x) < 1e-12)[0]
+    face = face[np.argsort(-y[face])]
+    diag = np.where(np.abs(x - y) < 1e-9)[0]
+    diag = diag[np.argsort(-x[diag])]
+    return (face, y[face]), (diag, np.hypot(x[diag], y[diag]))
+
+
 def fit_k(t, s, t_min=2.0):
     """Least-squares K of s = K √t over t ≥ t_min (s in mm, K in mm/√s)."""
     pts = [(math.sqrt(a), b) for a, b in zip(t, s) if a >= t_min and b > 0]
@@ -82,11 +91,7 @@ def main():
         plt.close(fig)
 
     # Shell thickness: the face-centre line (x = 0, outer first) and the corner diagonal (x = y).
-    face = np.where(np.abs(x) < 1e-12)[0]
-    face = face[np.argsort(-y[face])]
-    diag = np.where(np.abs(x - y) < 1e-9)[0]
-    diag = diag[np.argsort(-x[diag])]
-    rf, rd = y[face], np.hypot(x[diag], y[diag])
+    (face, rf), (diag, rd) = shell_lines(x, y)
     t = [tt for tt, _ in steps]
     s_sol = [1e3 * isotherm_depth(rf, g["temperature"][:][face], SOLIDUS) for _, g in steps]
     s_liq = [1e3 * isotherm_depth(rf, g["temperature"][:][face], LIQUIDUS) for _, g in steps]
