@@ -66,6 +66,7 @@ BENCHMARK_CAPTURE(piece, stored_enthalpy_quad4, [](Model& m) {
 })->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(piece, compute_scaled_masses_quad4, [](Model& m) {
   compute_scaled_masses(m, 1e-4, 0.9, 0.06);
+  add_corner_values(m, m.mass, 1, 1);
   benchmark::DoNotOptimize(m.mass.data());
 })->Unit(benchmark::kMicrosecond);
 

@@ -34,9 +34,9 @@ double facet_area(const Mesh& mesh, const std::int32_t* fn) {
 
 }  // namespace
 
-MoldContact::MoldContact(const ContactConfig& c, const Mesh& mesh, const Model& model, SumShared sum_shared)
+MoldContact::MoldContact(const ContactConfig& c, const Mesh& mesh, const Model& model, CornerSum sum)
     : mold_temperature_(c.mold_temperature), friction_(c.friction), penalty_scale_(c.penalty_scale),
-      dim_(mesh.dim()), sum_shared_(std::move(sum_shared)) {
+      dim_(mesh.dim()), sum_(std::move(sum)) {
   const FacetSet* fs = mesh.find_facet_set(c.group);
   if (!fs) throw InputError(c.where.str() + ": no facet set '" + c.group + "' in the mesh for the contact");
   if (c.mold.size() < 2)
@@ -56,21 +56,24 @@ MoldContact::MoldContact(const ContactConfig& c, const Mesh& mesh, const Model& 
   mold_ = MoldSurface(std::move(vertices), c.velocity_x, c.velocity_y, c.taper, c.casting_speed,
                       {c.taper_center[0], c.taper_center[1]}, centroid);
 
-  const int nf = nodes_per_facet(mesh.kind);
+  const int nf = nodes_per_facet(mesh.kind), npe = model.nodes_per_cell();
+  corner_scratch_.assign(static_cast<std::size_t>(model.num_cells) * npe, 0.0);
   nodal_scratch_.assign(model.num_nodes, 0.0);
-  std::vector<double>& area = nodal_scratch_;  // this rank's partial ∫ N_a dA per local node
+  std::vector<double>& area = nodal_scratch_;  // ∫ N_a dA per local node, over every rank's facets
   for (std::size_t f = 0; f * nf < fs->facets_to_nodes.size(); ++f) {
     const std::int32_t* fn = &fs->facets_to_nodes[f * nf];
     const double A = facet_area(mesh, fn);
     const auto [b, cell] = locate_cell(model, fs->facets_to_cells[f]);
     if (b < 0) throw InputError(c.where.str() + ": facet of '" + c.group + "' bounds no cell of the model");
     const double depth = model.blocks[b].geometry.volume[cell] / A;
+    const std::int32_t* cn = &model.blocks[b].cells_to_nodes[static_cast<std::size_t>(cell) * npe];
     for (int a = 0; a < nf; ++a) {
-      area[fn[a]] += A / nf;
-      facet_terms_.push_back({fn[a], b, cell, A / nf / depth});
+      const int k = static_cast<int>(std::find(cn, cn + npe, fn[a]) - cn);
+      facet_terms_.push_back({fn[a], b, cell, fs->facets_to_cells[f] * npe + k, A / nf / depth});
+      corner_scratch_[facet_terms_.back().corner] += A / nf;  // two facets of a corner cell share a slot
     }
   }
-  if (sum_shared_) sum_shared_(area);
+  sum_corners(model, area);
   // The contact nodes of this rank: the surface nodes it owns, in increasing local (= global) order.
   for (int i = 0; i < model.num_nodes; ++i)
     if (area[i] > 0.0 && (model.node_owned.empty() || model.node_owned[i])) {
@@ -91,15 +94,23 @@ MoldContact::MoldContact(const ContactConfig& c, const Mesh& mesh, const Model& 
   }
 }
 
+void MoldContact::sum_corners(const Model& m, std::vector<double>& nodal) {
+  std::fill(nodal.begin(), nodal.end(), 0.0);
+  if (sum_)
+    sum_(corner_scratch_.data(), 1, nodal.data(), 1);
+  else
+    add_corners(m.node_corners, corner_scratch_.data(), 1, nodal.data(), 1);
+}
+
 void MoldContact::update_stiffness(const Model& m) {
   std::vector<double>& k = nodal_scratch_;
-  std::fill(k.begin(), k.end(), 0.0);
+  std::fill(corner_scratch_.begin(), corner_scratch_.end(), 0.0);
   for (const Facet& t : facet_terms_) {
     const Block& b = m.blocks[t.block];
     if (b.lame_lambda.empty()) continue;
-    k[t.node] += penalty_scale_ * (b.lame_lambda[t.cell] + 2.0 * b.lame_mu[t.cell]) * t.area_over_depth;
+    corner_scratch_[t.corner] += penalty_scale_ * (b.lame_lambda[t.cell] + 2.0 * b.lame_mu[t.cell]) * t.area_over_depth;
   }
-  if (sum_shared_) sum_shared_(k);
+  sum_corners(m, k);
   for (std::size_t i = 0; i < nodes_.size(); ++i)
     if (k[nodes_[i]] > 0.0) stiffness_[i] = k[nodes_[i]];
 }
@@ -234,10 +245,10 @@ double MoldContact::add_heat(const Model& m, double t, std::vector<double>& heat
 }
 
 std::vector<MoldContact> make_mold_contacts(const Deck& deck, const Mesh& mesh, const Model& model,
-                                            const SumShared& sum_shared) {
+                                            const CornerSum& sum) {
   std::vector<MoldContact> out;
   out.reserve(deck.contacts.size());
-  for (const ContactConfig& c : deck.contacts) out.emplace_back(c, mesh, model, sum_shared);
+  for (const ContactConfig& c : deck.contacts) out.emplace_back(c, mesh, model, sum);
   return out;
 }
 

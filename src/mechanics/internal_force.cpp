@@ -53,14 +53,17 @@ void update_block(Model& m, int block_index, Block& blk, MaterialPoints<M>& mp, 
   const double* v = m.v.data();
   const double* T = m.T.data();
   double* f = m.f.data();
+  const std::uint8_t* gathered = m.gathered_nodes.empty() ? nullptr : m.gathered_nodes.data();
+  double* corner = m.corner.data() + static_cast<std::size_t>(blk.first_cell) * n * D;  // D per corner
   // Largest Irons bound ω² = num/ρ in the block, kept as the pair (num, ρ): ρ > 0, so num_c ρ_max > num_max ρ_c
   // compares the quotients without a division per cell.
   double omega2_num = 0.0, omega2_rho = 1.0;  // Pa/m², kg/m³
   int omega2_cell = -1;
-  // The block's sums live in registers (stores to f could alias `s`), continued from the previous blocks in
+  // The block's sums live in registers (stores to f or the corners could alias `s`), continued from the previous blocks in
   // the same order, so they are the same numbers.
   double sum_strain_energy = s.strain_energy, sum_dissipation = s.dissipation;
-  double sum_hourglass_energy = s.hourglass_energy, sum_gps_force = s.gps_force, sum_gps_stiffness = s.gps_stiffness;
+  double sum_hourglass_energy = s.hourglass_energy;
+  ExactSum gps_force_terms, gps_stiffness_terms;
   int max_iterations = s.max_iterations;
 
   for (int c = cells.begin; c < cells.end; ++c) {
@@ -87,6 +90,8 @@ void update_block(Model& m, int block_index, Block& blk, MaterialPoints<M>& mp, 
         M::make_stress_free(mp.params, strain_at<D>(b, ue, ez), Tm, mp.new_state[c * np + q]);
       }
       for (int k = 0; k < 6; ++k) sig_out[k] = 0.0;
+      if (gathered)
+        for (int k = 0; k < n * D; ++k) corner[static_cast<std::size_t>(c) * n * D + k] = 0.0;
       blk.lame_lambda[c] = 0.0;
       blk.lame_mu[c] = 0.0;
       blk.liquid[c] = 1;
@@ -152,8 +157,8 @@ void update_block(Model& m, int block_index, Block& blk, MaterialPoints<M>& mp, 
           fe[a * 3 + i] -= w * t;
         }
       if (gps) {
-        sum_gps_force -= w * st[2];
-        sum_gps_stiffness += w * (lam + 2.0 * mu);
+        gps_force_terms.add(-w * st[2]);
+        gps_stiffness_terms.add(w * (lam + 2.0 * mu));
       }
     }
     if (np == 1) {  // one point: the cell average is the point stress (w = V)
@@ -179,8 +184,12 @@ void update_block(Model& m, int block_index, Block& blk, MaterialPoints<M>& mp, 
         }
       }
     }
-    for (int a = 0; a < n; ++a)
-      for (int d = 0; d < D; ++d) f[conn[a] * 3 + d] += fe[a * 3 + d];
+    for (int a = 0; a < n; ++a) {
+      if (gathered && gathered[conn[a]])
+        for (int d = 0; d < D; ++d) corner[(static_cast<std::size_t>(c) * n + a) * D + d] = fe[a * 3 + d];
+      else
+        for (int d = 0; d < D; ++d) f[conn[a] * 3 + d] += fe[a * 3 + d];
+    }
 
     // Irons' bound with the tangent moduli. Δt(ω²) falls monotonically, so the block's limit is that of its
     // largest ω² (first such cell): one division and square root per block instead of one per cell.
@@ -195,8 +204,10 @@ void update_block(Model& m, int block_index, Block& blk, MaterialPoints<M>& mp, 
   s.strain_energy = sum_strain_energy;
   s.dissipation = sum_dissipation;
   s.hourglass_energy = sum_hourglass_energy;
-  s.gps_force = sum_gps_force;
-  s.gps_stiffness = sum_gps_stiffness;
+  if (gps) {
+    s.gps_force_terms += gps_force_terms;
+    s.gps_stiffness_terms += gps_stiffness_terms;
+  }
   s.max_iterations = max_iterations;
   if (omega2_num > 0.0) {
     const double dtc = 2.0 / std::sqrt(omega2_num / omega2_rho) * damping;

@@ -21,8 +21,7 @@ void compute_scaled_masses(Model& m, double target_dt, double f, double b1) {
       const double rho = target_dt > 0.0 ? std::max(b.density, omega2_rho * factor * factor) : b.density;
       b.scaled_density[c] = rho;
       for (int a = 0; a < n; ++a)
-        m.mass[b.cells_to_nodes[static_cast<std::size_t>(c) * n + a]] +=
-            rho * g.lumped_weight[static_cast<std::size_t>(c) * n + a];
+        m.corner[(static_cast<std::size_t>(b.first_cell) + c) * n + a] = rho * g.lumped_weight[static_cast<std::size_t>(c) * n + a];
     }
   }
 }

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "meniscus/parallel/communicator.hpp"
 
+#include <algorithm>
+
 namespace meniscus {
 
 MpiSession::MpiSession(int* argc, char*** argv) {
@@ -49,6 +51,23 @@ double Communicator::sum(double local) const {
 
 void Communicator::sum(std::span<double> v) const {
   if (!v.empty()) MPI_Allreduce(MPI_IN_PLACE, v.data(), static_cast<int>(v.size()), MPI_DOUBLE, MPI_SUM, comm_);
+}
+
+void Communicator::sum(std::span<ExactSum> v, std::vector<std::int64_t>& scratch) const {
+  if (size() == 1) return;
+  constexpr std::size_t width = ExactSum::limbs + 1;
+  scratch.resize(v.size() * width);
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    v[k].normalize();  // every limb in [0, 2^32): the ranks' limbs add without overflow
+    std::copy(v[k].digits.begin(), v[k].digits.end(), scratch.begin() + static_cast<std::ptrdiff_t>(k * width));
+  }
+  if (!scratch.empty())
+    MPI_Allreduce(MPI_IN_PLACE, scratch.data(), static_cast<int>(scratch.size()), MPI_INT64_T, MPI_SUM, comm_);
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    std::copy(scratch.begin() + static_cast<std::ptrdiff_t>(k * width),
+              scratch.begin() + static_cast<std::ptrdiff_t>((k + 1) * width), v[k].digits.begin());
+    v[k].normalize();
+  }
 }
 
 void Communicator::min(std::span<double> v) const {

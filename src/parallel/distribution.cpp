@@ -36,96 +36,6 @@ std::vector<int> partition_cells(const Mesh& mesh, int parts, std::span<const in
   return part;
 }
 
-Halo::Halo(const Communicator& comm, std::span<const std::int64_t> local_to_global,
-           const std::vector<std::vector<int>>& node_ranks)
-    : comm_(comm.raw()), rank_(comm.rank()) {
-  // Local nodes are sorted by global id, so each neighbour list is too.
-  std::vector<int> index_of_rank(comm.size(), -1);
-  for (std::size_t i = 0; i < local_to_global.size(); ++i) {
-    const auto& ranks = node_ranks[local_to_global[i]];
-    if (ranks.size() < 2) continue;
-    for (int r : ranks) {
-      if (r == rank_) continue;
-      if (index_of_rank[r] < 0) {
-        index_of_rank[r] = static_cast<int>(neighbours_.size());
-        neighbours_.push_back(Neighbour{r, {}});
-      }
-    }
-  }
-  // Neighbours in rank order (deterministic message order).
-  std::sort(neighbours_.begin(), neighbours_.end(), [](const Neighbour& a, const Neighbour& b) { return a.rank < b.rank; });
-  for (std::size_t k = 0; k < neighbours_.size(); ++k) index_of_rank[neighbours_[k].rank] = static_cast<int>(k);
-  for (std::size_t i = 0; i < local_to_global.size(); ++i) {
-    const auto& ranks = node_ranks[local_to_global[i]];
-    if (ranks.size() < 2) continue;
-    std::vector<Term> terms;
-    for (int r : ranks) {
-      if (r == rank_) {
-        terms.push_back({-1, 0});
-      } else {
-        Neighbour& nb = neighbours_[index_of_rank[r]];
-        terms.push_back({index_of_rank[r], static_cast<int>(nb.nodes.size())});
-        nb.nodes.push_back(static_cast<std::int32_t>(i));
-      }
-    }
-    shared_nodes_.push_back(static_cast<std::int32_t>(i));
-    terms_.push_back(std::move(terms));
-  }
-  send_.resize(neighbours_.size());
-  recv_.resize(neighbours_.size());
-  for (std::size_t k = 0; k < neighbours_.size(); ++k) {
-    send_[k].assign(neighbours_[k].nodes.size() * max_components, 0.0);
-    recv_[k].assign(neighbours_[k].nodes.size() * max_components, 0.0);
-  }
-  requests_.assign(2 * neighbours_.size(), MPI_REQUEST_NULL);
-}
-
-void Halo::begin(const std::vector<double>& field, int comps) {
-  // The pairing is checked on one rank too, so a misuse shows in serial runs and tests, not only under mpirun.
-  if (in_flight_ != 0 || comps < 1 || comps > max_components)
-    throw std::logic_error("Halo::begin: an exchange is already in flight, or " + std::to_string(comps) +
-                           " components exceed the buffers");
-  in_flight_ = comps;
-  if (neighbours_.empty()) return;
-  const std::size_t nn = neighbours_.size();
-  // Receives first, so a neighbour's early send finds its buffer posted.
-  for (std::size_t k = 0; k < nn; ++k) {
-    const int count = static_cast<int>(neighbours_[k].nodes.size()) * comps;
-    MPI_Irecv(recv_[k].data(), count, MPI_DOUBLE, neighbours_[k].rank, 7, comm_, &requests_[k]);
-  }
-  for (std::size_t k = 0; k < nn; ++k) {
-    const Neighbour& nb = neighbours_[k];
-    double* out = send_[k].data();
-    for (std::size_t j = 0; j < nb.nodes.size(); ++j)
-      for (int c = 0; c < comps; ++c) out[j * comps + c] = field[static_cast<std::size_t>(nb.nodes[j]) * comps + c];
-    MPI_Isend(out, static_cast<int>(nb.nodes.size()) * comps, MPI_DOUBLE, nb.rank, 7, comm_, &requests_[nn + k]);
-  }
-}
-
-void Halo::finish(std::vector<double>& field, int comps) {
-  if (in_flight_ != comps)
-    throw std::logic_error("Halo::finish: no exchange of " + std::to_string(comps) + " components was begun");
-  if (neighbours_.empty()) {
-    in_flight_ = 0;
-    return;
-  }
-  const std::size_t nn = neighbours_.size();
-  // The totals need only the receives; the sends are waited for afterwards (their buffers are reused by the
-  // next begin), so a rank does not stall on a neighbour that has not reached its finish yet.
-  MPI_Waitall(static_cast<int>(nn), requests_.data(), MPI_STATUSES_IGNORE);
-  for (std::size_t s = 0; s < shared_nodes_.size(); ++s) {
-    const std::size_t base = static_cast<std::size_t>(shared_nodes_[s]) * comps;
-    for (int c = 0; c < comps; ++c) {
-      double total = 0.0;
-      for (const Term& t : terms_[s])
-        total += t.neighbour < 0 ? field[base + c] : recv_[t.neighbour][static_cast<std::size_t>(t.position) * comps + c];
-      field[base + c] = total;
-    }
-  }
-  MPI_Waitall(static_cast<int>(nn), requests_.data() + nn, MPI_STATUSES_IGNORE);
-  in_flight_ = 0;
-}
-
 Mesh distribute_mesh(const Mesh& global, const Communicator& comm, Distribution& dist) {
   dist.rank = comm.rank();
   dist.size = comm.size();
@@ -202,7 +112,12 @@ Mesh distribute_mesh(const Mesh& global, const Communicator& comm, Distribution&
       if (local_of_node[g] >= 0) ln.nodes.push_back(local_of_node[g]);
     local.node_sets.push_back(std::move(ln));
   }
-  dist.halo = Halo(comm, dist.node_global, node_ranks);
+  for (std::size_t i = 0; i < dist.node_global.size(); ++i) {
+    const std::vector<int>& ranks = node_ranks[dist.node_global[i]];
+    if (ranks.size() < 2) continue;
+    dist.shared_nodes.push_back(static_cast<std::int32_t>(i));
+    dist.shared_ranks.push_back(ranks);
+  }
   return local;
 }
 

@@ -23,7 +23,7 @@ bool touches(const std::int32_t* cell_nodes, int n, const std::vector<std::uint8
 }  // namespace
 
 Mesh order_boundary_cells_first(Mesh local, Distribution& dist) {
-  const std::span<const std::int32_t> shared_nodes = dist.halo.shared_nodes();
+  const std::span<const std::int32_t> shared_nodes = dist.shared_nodes;
   if (shared_nodes.empty()) return local;
   const std::vector<std::uint8_t> shared = flag_nodes(local.num_nodes(), shared_nodes);
   const int n = nodes_per_cell(local.kind);

@@ -53,10 +53,11 @@ const FacetSet& facet_set(const Mesh& mesh, const std::string& name, const Sourc
   throw InputError(where.str() + ": no boundary (facet) group '" + name + "' in the mesh");
 }
 
-/// Lumped facet integrals ∫ N_a dA and ∫ N_a n dA (outward) for every facet node, in facet order.
-void integrate_facets(const Mesh& mesh, const FacetSet& fs, std::vector<std::int32_t>& nodes,
-                      std::vector<double>& area, std::vector<double>& area_normal) {
-  const int nf = nodes_per_facet(mesh.kind);
+/// Lumped facet integrals ∫ N_a dA and ∫ N_a n dA (outward) for every facet node, in facet order, with the
+/// node's corner slot in the facet's cell.
+void integrate_facets(const Mesh& mesh, const FacetSet& fs, const std::vector<std::int32_t>& corner_nodes,
+                      std::vector<std::int32_t>& corners, std::vector<double>& area, std::vector<double>& area_normal) {
+  const int nf = nodes_per_facet(mesh.kind), npe = nodes_per_cell(mesh.kind);
   const std::size_t count = fs.facets_to_nodes.size() / nf;
   auto X = [&](int node, int d) { return mesh.coordinates[static_cast<std::size_t>(node) * 3 + d]; };
   for (std::size_t f = 0; f < count; ++f) {
@@ -65,7 +66,6 @@ void integrate_facets(const Mesh& mesh, const FacetSet& fs, std::vector<std::int
       const double dx = X(fn[1], 0) - X(fn[0], 0), dy = X(fn[1], 1) - X(fn[0], 1);
       const double len = std::hypot(dx, dy);
       for (int a = 0; a < 2; ++a) {
-        nodes.push_back(fn[a]);
         area.push_back(0.5 * len);
         area_normal.insert(area_normal.end(), {0.5 * dy, -0.5 * dx, 0.0});
       }
@@ -91,15 +91,75 @@ void integrate_facets(const Mesh& mesh, const FacetSet& fs, std::vector<std::int
         }
       }
       for (int a = 0; a < 4; ++a) {
-        nodes.push_back(fn[a]);
         area.push_back(A[a]);
         area_normal.insert(area_normal.end(), {An[a][0], An[a][1], An[a][2]});
       }
     }
+    for (int a = 0; a < nf; ++a) {
+      const std::int32_t cell = fs.facets_to_cells[f];
+      int k = 0;
+      while (k < npe && corner_nodes[static_cast<std::size_t>(cell) * npe + k] != fn[a]) ++k;
+      if (k == npe) throw InputError("facet " + std::to_string(f) + " of '" + fs.name + "' is not a face of its cell");
+      corners.push_back(cell * npe + k);
+    }
+  }
+}
+
+/// Per node: Σ of the entries' values (comps each) over every rank's facets, kept at the nodes this rank owns.
+void lump_entries(const Model& m, const CornerSum& sum, const std::vector<std::int32_t>& corners,
+                  const std::vector<double>& values, int comps, std::vector<std::int32_t>& nodes,
+                  std::vector<double>& totals) {
+  const int npe = m.nodes_per_cell();
+  std::vector<double> corner(static_cast<std::size_t>(m.num_cells) * npe * comps, 0.0);
+  std::vector<std::uint8_t> touched(m.num_nodes, 0);
+  for (std::size_t e = 0; e < corners.size(); ++e) {
+    // Two facets of one cell can share a node (a corner cell): they add into the same slot, in facet order.
+    for (int c = 0; c < comps; ++c) corner[static_cast<std::size_t>(corners[e]) * comps + c] += values[e * comps + c];
+    const int cell = corners[e] / npe;
+    int node = -1;
+    for (const Block& b : m.blocks)
+      if (cell >= b.first_cell && cell < b.first_cell + b.num_cells())
+        node = b.cells_to_nodes[static_cast<std::size_t>(corners[e] - b.first_cell * npe)];
+    touched[node] = 1;
+  }
+  std::vector<double> nodal(static_cast<std::size_t>(m.num_nodes) * comps, 0.0);
+  sum(corner.data(), comps, nodal.data(), comps);
+  nodes.clear();
+  totals.clear();
+  for (int i = 0; i < m.num_nodes; ++i) {
+    if (!touched[i] || !m.node_owned[i]) continue;
+    nodes.push_back(i);
+    for (int c = 0; c < comps; ++c) totals.push_back(nodal[static_cast<std::size_t>(i) * comps + c]);
   }
 }
 
 }  // namespace
+
+void lump_cell_masses(Model& m, const CornerSum& sum) {
+  const int npe = m.nodes_per_cell();
+  for (const Block& b : m.blocks)
+    for (int c = 0; c < b.num_cells(); ++c)
+      for (int a = 0; a < npe; ++a) {
+        const std::size_t k = static_cast<std::size_t>(c) * npe + a;
+        m.corner[static_cast<std::size_t>(b.first_cell) * npe + k] = b.density * b.geometry.lumped_weight[k];
+      }
+  m.capacity.assign(m.num_nodes, 0.0);
+  sum(m.corner.data(), 1, m.capacity.data(), 1);
+  m.mass_physical = m.capacity;  // the thermal and the mechanical density are the same ρ
+  m.mass = m.mass_physical;
+  m.mass_previous = m.mass_physical;
+  refresh_inverses(m);
+}
+
+void lump_boundary_terms(Model& m, const CornerSum& sum) {
+  for (SurfaceHeat& s : m.surface_heat) lump_entries(m, sum, s.entry_corner, s.entry_area, 1, s.nodes, s.area);
+  for (PressureLoad& p : m.pressures)
+    lump_entries(m, sum, p.entry_corner, p.entry_area_normal, 3, p.nodes, p.area_normal);
+}
+
+void add_corner_values(const Model& m, std::vector<double>& nodal, int comps, int stride) {
+  add_corners(m.node_corners, m.corner.data(), comps, nodal.data(), stride);
+}
 
 void refresh_inverses(Model& m) {
   m.inverse_mass.resize(m.mass.size());
@@ -154,15 +214,8 @@ Model build_model(const Deck& deck, const Mesh& mesh) {
     b.lame_mu.assign(nc, 0.0);
     b.scaled_density.assign(nc, b.density);
     b.liquid.assign(nc, 0);
-    const int n = b.geometry.nodes;
-    for (int c = 0; c < nc; ++c)
-      for (int a = 0; a < n; ++a) {
-        const int node = b.cells_to_nodes[static_cast<std::size_t>(c) * n + a];
-        const double w = b.geometry.lumped_weight[static_cast<std::size_t>(c) * n + a];
-        m.capacity[node] += b.density * w;
-        m.mass_physical[node] += b.density * w;
-        if (m.node_material[node] < 0) m.node_material[node] = b.thermal_material;
-      }
+    for (std::int32_t node : b.cells_to_nodes)
+      if (m.node_material[node] < 0) m.node_material[node] = b.thermal_material;
     any_gps = any_gps || (m.dim == 2 && bc.plane == PlaneMode::generalized_plane_strain);
     m.blocks.push_back(std::move(b));
   }
@@ -170,10 +223,19 @@ Model build_model(const Deck& deck, const Mesh& mesh) {
     if (m.node_material[i] < 0)
       throw InputError("mesh node " + std::to_string(mesh.node_source_ids.empty() ? i : mesh.node_source_ids[i]) +
                        " belongs to no block of the deck (every cell group must have a [[block]])");
-  m.mass = m.mass_physical;
-  m.mass_previous = m.mass_physical;
+  // Corner slots of every cell (the model's cell numbering is the mesh's), summed per node in cell order.
+  const int npe = m.nodes_per_cell();
+  std::vector<std::int32_t> corner_nodes(static_cast<std::size_t>(m.num_cells) * npe, -1);
+  for (const Block& b : m.blocks)
+    std::copy(b.cells_to_nodes.begin(), b.cells_to_nodes.end(),
+              corner_nodes.begin() + static_cast<std::ptrdiff_t>(b.first_cell) * npe);
+  m.node_corners = make_corner_gather(corner_nodes, m.num_nodes, npe);
+  m.corner.assign(corner_nodes.size() * 3, 0.0);
+  const CornerSum local = [&m](const double* corner, int comps, double* nodal, int stride) {
+    add_corners(m.node_corners, corner, comps, nodal, stride);
+  };
   m.node_owned.assign(m.num_nodes, 1);  // a distributed run marks its shared, not-owned nodes
-  refresh_inverses(m);
+  lump_cell_masses(m, local);
   m.out_of_plane.active = any_gps;
 
   m.T.assign(m.num_nodes, deck.initial.temperature);
@@ -189,7 +251,7 @@ Model build_model(const Deck& deck, const Mesh& mesh) {
       SurfaceHeat sh;
       sh.kind = bc.kind;
       std::vector<double> an;
-      integrate_facets(mesh, facet_set(mesh, bc.group, bc.where), sh.nodes, sh.area, an);
+      integrate_facets(mesh, facet_set(mesh, bc.group, bc.where), corner_nodes, sh.entry_corner, sh.entry_area, an);
       sh.value = bc.value;
       sh.h = bc.h;
       sh.ambient = bc.ambient;
@@ -201,7 +263,8 @@ Model build_model(const Deck& deck, const Mesh& mesh) {
     if (bc.kind == MechanicalBcKind::pressure) {
       PressureLoad p;
       std::vector<double> area;
-      integrate_facets(mesh, facet_set(mesh, bc.group, bc.where), p.nodes, area, p.area_normal);
+      integrate_facets(mesh, facet_set(mesh, bc.group, bc.where), corner_nodes, p.entry_corner, area,
+                       p.entry_area_normal);
       p.value = bc.value;
       m.pressures.push_back(std::move(p));
       continue;
@@ -261,6 +324,7 @@ Model build_model(const Deck& deck, const Mesh& mesh) {
     }
     if (c.count > 0) m.skew_constraints.push_back(c);
   }
+  lump_boundary_terms(m, local);
   return m;
 }
 

@@ -23,14 +23,24 @@ Simulation::Simulation(const Deck& deck, const Mesh& mesh, const Communicator& c
       model_(build_model(deck, local_mesh_)) {
   Model& m = model_;
   m.node_owned = dist_.node_owned;
-  split_boundary_cells(m, dist_.halo.shared_nodes());
-  // Lumped capacity and mass at shared nodes are sums over every rank's cells.
-  dist_.halo.sum(m.capacity, 1);
-  dist_.halo.sum(m.mass_physical, 1);
-  m.mass = m.mass_physical;
-  m.mass_previous = m.mass_physical;
-  refresh_inverses(m);
+  split_boundary_cells(m, dist_.shared_nodes);
+  // Every nodal sum adds a node's cell corners in global cell order, merged across the ranks that share it, so
+  // that each node gets a serial run's bits on any rank count (core/corner_sum.hpp).
+  const int npe = m.nodes_per_cell();
+  std::vector<std::int32_t> corner_nodes(static_cast<std::size_t>(m.num_cells) * npe, -1);
+  for (const Block& b : m.blocks)
+    std::copy(b.cells_to_nodes.begin(), b.cells_to_nodes.end(),
+              corner_nodes.begin() + static_cast<std::ptrdiff_t>(b.first_cell) * npe);
+  m.node_corners = make_corner_gather(corner_nodes, m.num_nodes, npe, dist_.cell_global);
+  nodal_sum_ = NodalSum(comm_, m.node_corners, corner_nodes, dist_.cell_global, dist_.node_global,
+                        dist_.node_owned, dist_.shared_nodes, dist_.shared_ranks);
+  // The step's kernels add straight into the nodes except on the interface (none on one rank).
+  if (comm.size() > 1) m.gathered_nodes = nodal_sum_.interface_flags();
+  // Capacities, masses and boundary areas again, now whole at the shared nodes.
+  lump_cell_masses(m, nodal_sum_.as_corner_sum());
+  lump_boundary_terms(m, nodal_sum_.as_corner_sum());
   resolve_tie_constraints();
+  sum_tie_masses();
 }
 
 void Simulation::resolve_tie_constraints() {
@@ -70,6 +80,10 @@ std::string Simulation::describe_cell(int block, int cell) const {
 
 void Simulation::initialize() {
   Model& m = model_;
+  // Set-up sums go through the corners at every node, on any rank count (the initial forces are computed
+  // several times and summed once, after the loads).
+  std::vector<std::uint8_t> gathered_in_steps(m.num_nodes, 1);
+  m.gathered_nodes.swap(gathered_in_steps);
   make_all_stress_free(m);
   // A zero-length update gives the tangent moduli at t = 0 (and zero force for the stress-free state).
   std::fill(m.f.begin(), m.f.end(), 0.0);
@@ -77,7 +91,7 @@ void Simulation::initialize() {
   compute_internal_forces(m, 0.0, deck_.time.bulk_viscosity, sums_);
   commit_material_states(m);
   // Penalty stiffness from the cells' moduli; areas and stiffnesses summed over the ranks sharing a node.
-  contacts_ = make_mold_contacts(deck_, local_mesh_, m, [this](std::vector<double>& v) { dist_.halo.sum(v, 1); });
+  contacts_ = make_mold_contacts(deck_, local_mesh_, m, nodal_sum_.as_corner_sum());
   const TimeControl& tc = deck_.time;
   // The limit of a model whose cells all start liquid (skipped) is infinite at t = 0, yet the first step
   // solidifies the chilled cells. Evaluate every cell once as if active: that limit caps natural steps until
@@ -106,9 +120,13 @@ void Simulation::initialize() {
     compute_internal_forces(m, 0.0, tc.bulk_viscosity, sums_);
     commit_material_states(m);
   }
+  // The corners hold the forces of the last update: add the loads and contact, then sum.
+  std::fill(m.f.begin(), m.f.end(), 0.0);
   add_external_loads(0.0);
   for (MoldContact& c : contacts_) c.add_forces(m, 0.0, 0.0, m.f);
-  dist_.halo.sum(m.f, 3);
+  nodal_sum_.sum(m.corner.data(), m.f.data(), m.dim, 3);
+  m.gathered_nodes.swap(gathered_in_steps);
+  sum_tie_masses();
   reduce_step_sums(0.0, owned_enthalpy(), 0.0);
   reduce_limits();
   compute_accelerations(tc.mass_scaling() ? target_dt() : std::max(tc.fixed_dt, 0.0));
@@ -272,17 +290,26 @@ void Simulation::advance_temperatures(double dt) {
   const double h = dt / nsub;
   for (int k = 0; k < nsub; ++k) {
     const double t0 = time_ + k * h;
-    // Surface and gap heat (eq. 28) first, then the cells touching shared nodes, whose partials are exchanged
-    // while the interior cells conduct: every node gets its flows in the same order on any rank count.
+    // Surface and gap heat (eq. 28), the nodes' own terms, then the cells touching shared nodes, whose corner
+    // flows are exchanged while the interior cells conduct.
     compute_surface_heat(m, t0);
     for (const MoldContact& c : contacts_) c.add_heat(m, t0, m.heat);
     add_conduction(m, CellSubset::boundary);
-    dist_.halo.begin(m.heat, 1);
+    begin_nodal_sum(m.heat.data(), 1, 1);
     add_conduction(m, CellSubset::interior);
-    dist_.halo.finish(m.heat, 1);
+    finish_nodal_sum(m.heat.data(), 1, 1);
     boundary_heat_step_ += advance_enthalpy(m, h, k + 1 == nsub ? time_ + dt : t0 + h);
   }
   thermal_substeps_ += nsub;
+}
+
+void Simulation::begin_nodal_sum(double* nodal, int comps, int stride) {
+  if (!model_.gathered_nodes.empty()) nodal_sum_.begin(model_.corner.data(), nodal, comps, stride);
+}
+
+void Simulation::finish_nodal_sum(double* nodal, int comps, int stride) {
+  if (!model_.gathered_nodes.empty())
+    nodal_sum_.finish(model_.corner.data(), nodal, comps, stride, NodalSum::Scope::interface);
 }
 
 void Simulation::add_external_loads(double t) {
@@ -328,31 +355,61 @@ double Simulation::owned_enthalpy() const {
 }
 
 void Simulation::reduce_step_sums(double ke_local, double enthalpy_local, double boundary_local) {
-  // The one SUM reduction of a step: energies, the out-of-plane force and stiffness, failures, tie sums.
+  // The one SUM reduction of a step: the out-of-plane force and stiffness and the tie forces, which feed back
+  // into the solution, summed exactly (exact_sum.hpp) so that they have the same bits on any rank count; then
+  // the energies, heat balance and failure flag, which enter as this rank's partial sums (on one rank they
+  // stay plain doubles). The tie masses change only with the masses (sum_tie_masses, rescale_masses).
   const Model& m = model_;
-  std::vector<double>& b = reduction_;
-  b.assign(9 + 2 * m.ties.size(), 0.0);
-  b[0] = sums_.strain_energy, b[1] = sums_.hourglass_energy, b[2] = sums_.dissipation;
-  b[3] = sums_.gps_force, b[4] = sums_.gps_stiffness, b[5] = sums_.failed ? 1.0 : 0.0;
-  b[6] = ke_local, b[7] = enthalpy_local, b[8] = boundary_local;
-  for (std::size_t k = 0; k < m.ties.size(); ++k) {
+  const std::size_t nt = m.ties.size();
+  const bool gps = m.out_of_plane.active;
+  const double diagnostics[7] = {sums_.strain_energy, sums_.hourglass_energy, sums_.dissipation,
+                                 sums_.failed ? 1.0 : 0.0, ke_local, enthalpy_local, boundary_local};
+  const std::size_t first_tie = gps ? 2 : 0, first_diagnostic = first_tie + nt;
+  std::vector<ExactSum>& b = reduction_;
+  b.assign(first_diagnostic, ExactSum{});
+  if (gps) b[0] = sums_.gps_force_terms, b[1] = sums_.gps_stiffness_terms;
+  for (std::size_t k = 0; k < nt; ++k) {
     const Tie& t = m.ties[k];
-    for (int node : t.nodes) {
-      if (!m.node_owned[node]) continue;
-      b[9 + 2 * k] += m.f[static_cast<std::size_t>(node) * 3 + t.component];
-      b[10 + 2 * k] += m.mass[node];
-    }
+    for (int node : t.nodes)
+      if (m.node_owned[node]) b[first_tie + k].add(m.f[static_cast<std::size_t>(node) * 3 + t.component]);
   }
-  comm_.sum(b);
-  sums_.strain_energy = b[0], sums_.hourglass_energy = b[1], sums_.dissipation = b[2];
-  sums_.gps_force = b[3], sums_.gps_stiffness = b[4];
-  any_failed_ = b[5] > 0.0;
-  kinetic_total_ = b[6];
-  stored_enthalpy_total_ = b[7];
-  boundary_heat_total_ = b[8];
-  tie_force_.resize(m.ties.size());
-  tie_mass_.resize(m.ties.size());
-  for (std::size_t k = 0; k < m.ties.size(); ++k) tie_force_[k] = b[9 + 2 * k], tie_mass_[k] = b[10 + 2 * k];
+  double d[7];
+  std::copy(diagnostics, diagnostics + 7, d);
+  reduce_sums(first_diagnostic, d);
+  sums_.strain_energy = d[0], sums_.hourglass_energy = d[1], sums_.dissipation = d[2];
+  any_failed_ = d[3] > 0.0;
+  kinetic_total_ = d[4];
+  stored_enthalpy_total_ = d[5];
+  boundary_heat_total_ = d[6];
+  if (gps) sums_.gps_force = b[0].value(), sums_.gps_stiffness = b[1].value();
+  tie_force_.resize(nt);
+  for (std::size_t k = 0; k < nt; ++k) tie_force_[k] = b[first_tie + k].value();
+}
+
+void Simulation::sum_tie_masses() {
+  const Model& m = model_;
+  const std::size_t nt = m.ties.size();
+  std::vector<ExactSum>& b = reduction_;
+  b.assign(nt, ExactSum{});
+  for (std::size_t k = 0; k < nt; ++k)
+    for (int node : m.ties[k].nodes)
+      if (m.node_owned[node]) b[k].add(m.mass[node]);
+  reduce_sums(nt, {});
+  tie_mass_.resize(nt);
+  for (std::size_t k = 0; k < nt; ++k) tie_mass_[k] = b[k].value();
+}
+
+void Simulation::reduce_sums(std::size_t exact_count, std::span<double> diagnostics) {
+  // One rank: the exact sums are complete and the diagnostics are the totals.
+  if (comm_.size() == 1) return;
+  std::vector<ExactSum>& b = reduction_;
+  b.resize(exact_count + diagnostics.size());
+  for (std::size_t k = 0; k < diagnostics.size(); ++k) {
+    b[exact_count + k] = ExactSum{};
+    b[exact_count + k].add(diagnostics[k]);
+  }
+  comm_.sum(b, reduction_digits_);
+  for (std::size_t k = 0; k < diagnostics.size(); ++k) diagnostics[k] = b[exact_count + k].value();
 }
 
 void Simulation::reduce_limits() {
@@ -383,7 +440,7 @@ void Simulation::rescale_masses() {
   const double target = std::max(now, tc.target_dt(time_ + tc.mass_scaling_interval * now));
   compute_scaled_masses(m, target, tc.safety_factor, tc.bulk_viscosity);
   for (MoldContact& c : contacts_) c.add_penalty_masses(m, target, tc.safety_factor);
-  dist_.halo.sum(m.mass, 1);  // shared nodes: the sum over every rank's cells, before momentum is conserved
+  nodal_sum_.sum(m.corner.data(), m.mass.data(), 1, 1);  // before momentum is conserved
   refresh_inverses(m);
   // Tie velocities before the change (one per tie; 0 where this rank has none of its nodes).
   const std::size_t nt = m.ties.size();
@@ -392,27 +449,23 @@ void Simulation::rescale_masses() {
   for (std::size_t k = 0; k < nt; ++k)
     if (!m.ties[k].nodes.empty()) tie_v[k] = m.v[static_cast<std::size_t>(m.ties[k].nodes[0]) * 3 + m.ties[k].component];
   conserve_momentum(m);
-  // One reduction: physical and scaled totals, and per tie its force, old and new mass.
-  std::vector<double>& b = reduction_;
-  b.assign(2 + 3 * nt, 0.0);
-  for (int i : dist_.owned_nodes) b[0] += m.mass_physical[i], b[1] += m.mass[i];
+  // One reduction: each tie's new mass (exact, as in reduce_step_sums; the old one is tie_mass_), and the
+  // physical and scaled totals.
+  std::vector<ExactSum>& e = reduction_;
+  e.assign(nt, ExactSum{});
   for (std::size_t k = 0; k < nt; ++k)
     for (int node : m.ties[k].nodes)
-      if (m.node_owned[node]) {
-        b[2 + 3 * k] += m.f[static_cast<std::size_t>(node) * 3 + m.ties[k].component];
-        b[3 + 3 * k] += m.mass_previous[node];
-        b[4 + 3 * k] += m.mass[node];
-      }
-  comm_.sum(b);
-  added_mass_ratio_ = b[0] > 0.0 ? (b[1] - b[0]) / b[0] : 0.0;
+      if (m.node_owned[node]) e[k].add(m.mass[node]);
+  double totals[2] = {0.0, 0.0};  // physical and scaled mass: diagnostics
+  for (int i : dist_.owned_nodes) totals[0] += m.mass_physical[i], totals[1] += m.mass[i];
+  reduce_sums(nt, totals);
+  added_mass_ratio_ = totals[0] > 0.0 ? (totals[1] - totals[0]) / totals[0] : 0.0;
   energy_.added_mass_ratio = added_mass_ratio_;
   steps_since_scaling_ = 0;
-  tie_force_.resize(nt);
-  tie_mass_.resize(nt);
   for (std::size_t k = 0; k < nt; ++k) {
-    tie_force_[k] = b[2 + 3 * k];
-    tie_mass_[k] = b[4 + 3 * k];
-    const double vt = b[4 + 3 * k] > 0.0 ? tie_v[k] * b[3 + 3 * k] / b[4 + 3 * k] : 0.0;  // tie momentum kept
+    const double old_mass = tie_mass_[k], new_mass = e[k].value();
+    tie_mass_[k] = new_mass;
+    const double vt = new_mass > 0.0 ? tie_v[k] * old_mass / new_mass : 0.0;  // tie momentum kept
     for (int node : m.ties[k].nodes) m.v[static_cast<std::size_t>(node) * 3 + m.ties[k].component] = vt;
   }
 }
@@ -474,14 +527,14 @@ void Simulation::step(double t_land) {
   advance_temperatures(dt);
   std::fill(m.f.begin(), m.f.end(), 0.0);
   sums_ = MechanicsSums{};
-  // Loads and contact first, then the boundary cells; the shared nodes' partials travel while the interior
+  // Loads and contact first, then the boundary cells; the shared nodes' terms travel while the interior
   // cells are updated (as in advance_temperatures).
   add_external_loads(time_ + dt);
   for (MoldContact& c : contacts_) c.add_forces(m, time_ + dt, dt, m.f);
   compute_internal_forces(m, dt, tc.bulk_viscosity, sums_, CellSubset::boundary);
-  dist_.halo.begin(m.f, 3);
+  begin_nodal_sum(m.f.data(), m.dim, 3);
   compute_internal_forces(m, dt, tc.bulk_viscosity, sums_, CellSubset::interior);
-  dist_.halo.finish(m.f, 3);
+  finish_nodal_sum(m.f.data(), m.dim, 3);
   reduce_step_sums(ke_local, owned_enthalpy(), boundary_heat_step_);
   if (any_failed_) {
     std::string text = "no cell";

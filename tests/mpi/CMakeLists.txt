@@ -1,7 +1,7 @@
 add_executable(compare_results compare_results.cpp)
 target_link_libraries(compare_results PRIVATE meniscus_io meniscus_warnings)
 
-# Rank-count invariance: 1, 2, 3, 4 ranks (oversubscribed beyond the cores) and a 3 → 2 rank restart.
+# Rank-count invariance, bit for bit: 1, 2, 3, 4 ranks (oversubscribed beyond the cores) and a 3 → 2 rank restart.
 function(meniscus_rank_test name deck)
   add_test(NAME ${name}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/rank_invariance.sh $<TARGET_FILE:meniscus_cli>
@@ -13,14 +13,9 @@ meniscus_rank_test(mpi_rank_invariance_weiner_boley_2d ${PROJECT_SOURCE_DIR}/cas
                    --set time.end=1.0 --set "output.times=[0.5,1.0]")
 meniscus_rank_test(mpi_rank_invariance_weiner_boley_3d ${PROJECT_SOURCE_DIR}/cases/weiner_boley_3d.toml
                    --set time.end=0.5 --set "output.times=[0.25,0.5]")
-# The billet octant with mold contact, friction, gap heat and the skew mirror plane. T, u and the gap hold 1e-12
-# (measured 1.5e-16, 1.2e-14, 7e-14 at 0.1 s on 2-4 ranks). Stress and contact pressure reach 5e-12: in the
-# liquid, σ = K (ε − ε_th) is a small difference of strains 100 times larger, so it carries the round-off of u
-# (shared-node partials are added in rank order, not in the serial cell order) amplified; their limit is 1e-10.
+# The billet octant with mold contact, friction, gap heat and the skew mirror plane.
 meniscus_rank_test(mpi_rank_invariance_billet ${PROJECT_SOURCE_DIR}/cases/billet.toml
                    --set time.end=0.1 --set "output.times=[0.05,0.1]")
-set_tests_properties(mpi_rank_invariance_billet PROPERTIES ENVIRONMENT
-                     "RANK_TOL=1e-12,stress=1e-10,contact_pressure=1e-10")
 
 # Block row redistribution for the output slabs, on 1 and 3 ranks.
 meniscus_add_test(NAME test_row_blocks SOURCES test_row_blocks.cpp LIBS meniscus_parallel LABELS mpi)
@@ -29,9 +24,9 @@ add_test(NAME test_row_blocks_np3 COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPRO
 set_tests_properties(test_row_blocks_np3 PROPERTIES TIMEOUT 120 LABELS "mpi" PROCESSORS 3
                      ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
 
-# Overlapped halo exchange and the boundary/interior cell split, on 1 and 3 ranks.
-meniscus_add_test(NAME test_halo_overlap SOURCES test_halo_overlap.cpp LIBS meniscus_solver LABELS mpi)
-add_test(NAME test_halo_overlap_np3 COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 3 ${MPIEXEC_PREFLAGS}
-         $<TARGET_FILE:test_halo_overlap> ${MPIEXEC_POSTFLAGS} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-set_tests_properties(test_halo_overlap_np3 PROPERTIES TIMEOUT 120 LABELS "mpi" PROCESSORS 3
+# Nodal sums across ranks (overlapped, in global cell order) and the boundary/interior cell split, on 1 and 3 ranks.
+meniscus_add_test(NAME test_nodal_sum SOURCES test_nodal_sum.cpp LIBS meniscus_solver LABELS mpi)
+add_test(NAME test_nodal_sum_np3 COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 3 ${MPIEXEC_PREFLAGS}
+         $<TARGET_FILE:test_nodal_sum> ${MPIEXEC_POSTFLAGS} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(test_nodal_sum_np3 PROPERTIES TIMEOUT 120 LABELS "mpi" PROCESSORS 3
                      ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")

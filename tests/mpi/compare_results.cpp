@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <cstdlib>
 #include <exception>
 #include <map>
@@ -77,6 +78,16 @@ int main(int argc, char** argv) {
         const double limit = ft == field_tol.end() ? tol : ft->second;
         if (rel > limit) {
           std::fprintf(stderr, "%s/%s: max difference %.3e relative (tolerance %.1e)\n", g.c_str(), d.c_str(), rel, limit);
+          return 1;
+        }
+        // Tolerance 0 means the same bits (NaN included, which the difference above would not see).
+        std::size_t differing = 0;
+        if (limit == 0.0)
+          for (std::size_t i = 0; i < x.values.size(); ++i)
+            differing += std::memcmp(&x.values[i], &y.values[i], sizeof(double)) != 0;
+        if (differing > 0) {
+          std::fprintf(stderr, "%s/%s: %zu of %zu values differ in their bits\n", g.c_str(), d.c_str(), differing,
+                       x.values.size());
           return 1;
         }
       }

@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # rank_invariance.sh MENISCUS COMPARE WORKDIR DECK [--set k=v ...]
-# Runs DECK on 1, 2, 3 and 4 ranks and requires every field of every output step to agree with the 1-rank run
-# to 1e-12 relative; then a checkpoint written on 3 ranks half-way is restarted on 2 and must agree as well.
-# RANK_TOL overrides the tolerance, per field if needed (compare_results syntax: "1e-12,stress=1e-6").
+# Runs DECK on 1, 2, 3 and 4 ranks and requires every field of every output step to have the 1-rank run's bits
+# (nodal sums in global cell order, exact global sums: docs/parallel.md); then a checkpoint written on 3 ranks
+# half-way is restarted on 2 and must agree as well. RANK_TOL sets a relative tolerance instead, per field if
+# needed (compare_results syntax: "1e-12,stress=1e-6").
 set -euo pipefail
 meniscus=$1 compare=$2 work=$3 deck=$4
 shift 4
-tol=${RANK_TOL:-1e-12}
+tol=${RANK_TOL:-0}
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
 rm -rf "$work" && mkdir -p "$work"
 for n in 1 2 3 4; do
@@ -23,4 +24,4 @@ mpirun --oversubscribe -n 2 "$meniscus" run "$deck" -q -o "$work/second" --resta
   { cat "$work/second.log"; exit 1; }
 # The restarted run writes the outputs after the restart time: compare its last step with the 1-rank run's.
 "$compare" "$work/np1/results.h5" "$work/second/results.h5" "$tol" last
-echo "rank invariance: 1, 2, 3, 4 ranks and a 3 -> 2 rank restart agree"
+echo "rank invariance: 1, 2, 3, 4 ranks and a 3 -> 2 rank restart agree (tolerance $tol)"

@@ -10,10 +10,11 @@
 // Heat: Q_a = h_g(d_a, T_a, T_m) (T_m − T_a) A_a with d_a = max(g_a, 0) from the last mechanical update.
 // Stability: a spring k on a node of mass m needs Δt ≤ 2/√(k/m); the penalty masses m_a = k_a (Δt/(2f))² added
 // to the element-scaled masses keep ω Δt ≤ 2f, since (K_e + k)/(m_e + m_c) ≤ max(K_e/m_e, k/m_c).
-// Partitions: A_a and k_a are sums over facets that may lie on several ranks; they are summed across ranks
-// (sum_shared) and only the node's owner evaluates its contact, with the full values, exactly as a serial run
-// does. Its force, heat and penalty mass then enter the halo sums as the owner's partial, so the results do not
-// depend on the rank count (friction included: it sees the whole normal force).
+// Partitions: A_a and k_a are sums over facets that may lie on several ranks; each facet's terms are written at
+// its cell's corners and summed in global cell order (core/corner_sum.hpp), so every rank gets a serial run's
+// bits, and only the node's owner evaluates its contact, with the whole values. Its force, heat and penalty
+// mass are the node's own terms in the nodal sums, so the results do not depend on the rank count (friction
+// included: it sees the whole normal force).
 #pragma once
 #include <array>
 #include <cstdint>
@@ -37,13 +38,11 @@ struct ContactSums {
   int nodes_in_contact = 0;
 };
 
-/// Sums a nodal field (one value per local node) over the ranks that share each node; identity in serial.
-using SumShared = std::function<void(std::vector<double>&)>;
-
 class MoldContact {
  public:
   /// `mesh` and `model` are this rank's; model.node_owned marks the nodes whose contact this rank evaluates.
-  MoldContact(const ContactConfig& config, const Mesh& mesh, const Model& model, SumShared sum_shared = {});
+  /// `sum` sums corner values into nodes across ranks (none: model.node_corners, one rank).
+  MoldContact(const ContactConfig& config, const Mesh& mesh, const Model& model, CornerSum sum = {});
 
   /// Penalty normal force and Coulomb friction at time t (u at t, v at t − dt/2) added into f [node*3+d]. Moves
   /// the mold from its last time to t first. Updates the per-node gap used by add_heat.
@@ -54,8 +53,8 @@ class MoldContact {
   /// Recomputes k_a from the blocks' current tangent moduli (keeps the old value where a cell gives none).
   /// Collective when partitioned (one nodal sum across ranks).
   void update_stiffness(const Model& model);
-  /// Adds the penalty masses k_a (Δt/(2f))² to model.mass (this rank's partial sums, like the cell masses). Call
-  /// right after compute_scaled_masses(), before the halo sum and conserve_momentum(); it calls update_stiffness.
+  /// Adds the penalty masses k_a (Δt/(2f))² to model.mass at the contact nodes (their own terms). Call right after
+  /// compute_scaled_masses(), before the nodal sum and conserve_momentum(); it calls update_stiffness.
   void add_penalty_masses(Model& model, double target_dt, double safety_factor);
   /// Contact-only limit min_a 2√(m_a/k_a), s (no safety factor). Without mass scaling combine it with the
   /// element limit as (Δt_e⁻² + Δt_c⁻²)^(−½).
@@ -99,16 +98,20 @@ class MoldContact {
   Table1D mold_temperature_;
   double friction_ = 0.1, penalty_scale_ = 1.0;
   int dim_ = 2;
-  SumShared sum_shared_;
+  CornerSum sum_;
   std::vector<std::int32_t> nodes_;   ///< unique strand-surface nodes that this rank owns
   std::vector<double> area_;          ///< ∫ N_a dA over every rank's facets
   struct Facet {
     int node;  ///< local node of this rank's facet (owned or not)
     int block, cell;
+    std::int32_t corner;     ///< the node's corner slot in the model's cell numbering
     double area_over_depth;  ///< A_{a,f} / h_c: m in 3D, dimensionless in 2D (per unit thickness)
   };
   std::vector<Facet> facet_terms_;
-  std::vector<double> nodal_scratch_;  ///< one value per local node, for the sums across ranks
+  std::vector<double> corner_scratch_;  ///< one value per cell corner, for the nodal sums
+  std::vector<double> nodal_scratch_;   ///< one value per local node
+  /// nodal ← Σ corner_scratch_ per node (across ranks through sum_).
+  void sum_corners(const Model& model, std::vector<double>& nodal);
   std::vector<double> stiffness_;     ///< k_a, N/m
   std::vector<double> gap_, pressure_;
   std::vector<double> friction_force_;  ///< f_t per node, 3 components
@@ -117,6 +120,6 @@ class MoldContact {
 
 /// One MoldContact per [[contact]] of the deck.
 std::vector<MoldContact> make_mold_contacts(const Deck& deck, const Mesh& mesh, const Model& model,
-                                            const SumShared& sum_shared = {});
+                                            const CornerSum& sum = {});
 
 }  // namespace meniscus

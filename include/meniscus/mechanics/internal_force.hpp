@@ -11,6 +11,7 @@
 // the near-zero-strength liquid model converges to), and they add no stiffness, force or step limit.
 #pragma once
 
+#include "meniscus/core/exact_sum.hpp"
 #include "meniscus/material/material_point.hpp"
 #include "meniscus/thermal/heat_conduction.hpp"
 
@@ -20,8 +21,11 @@ struct MechanicsSums {
   double strain_energy = 0.0;     ///< Σ ½ σ:D⁻¹:σ V, J
   double hourglass_energy = 0.0;  ///< Σ ½ k_hg q², J
   double dissipation = 0.0;       ///< inelastic work of this step, J
-  double gps_force = 0.0;         ///< −Σ σ_zz w (net out-of-plane force)
-  double gps_stiffness = 0.0;     ///< Σ (λ+2μ) w
+  double gps_force = 0.0;         ///< −Σ σ_zz w (net out-of-plane force), after the reduction across ranks
+  double gps_stiffness = 0.0;     ///< Σ (λ+2μ) w, after the reduction
+  /// This rank's terms of the two, summed exactly (exact_sum.hpp) so that the totals do not depend on the
+  /// partition: they feed back into every stress through the out-of-plane strain.
+  ExactSum gps_force_terms, gps_stiffness_terms;
   StableStep stable;              ///< mechanical limit, s
   int max_iterations = 0;
   // First local-Newton failure, if any.
@@ -31,8 +35,10 @@ struct MechanicsSums {
 };
 
 /// Updates every block's cells of `subset` at the current u, T (t_{n+1}) and adds −f_int into model.f (which
-/// the caller zeroes). The boundary and interior passes together do what one `all` pass does, `sums` running
-/// on across them; each node receives its cells' forces in cell order, boundary cells first.
+/// the caller zeroes) in cell order, except at the nodes flagged in model.gathered_nodes, where it writes the
+/// cell's −f_int at the corner into model.corner (model.dim components; zero for skipped liquid cells) for the
+/// caller to sum (NodalSum). The boundary and interior passes together do what one `all` pass does, `sums`
+/// running on across them.
 void compute_internal_forces(Model& model, double dt, double bulk_viscosity, MechanicsSums& sums,
                              CellSubset subset = CellSubset::all);
 

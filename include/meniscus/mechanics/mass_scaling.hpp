@@ -11,8 +11,9 @@
 
 namespace meniscus {
 
-/// Sets every cell's scaled density and rebuilds model.mass from this rank's cells (partial sums at nodes shared
-/// with other ranks); the previous masses go to model.mass_previous.
+/// Sets every cell's scaled density and writes each cell's lumped masses ρ_s ∫N_a dV at its corners into
+/// model.corner; model.mass is zeroed for the caller to add the nodes' own terms (penalty masses) and then the
+/// corners (NodalSum, or add_corner_values on one rank). The previous masses go to model.mass_previous.
 void compute_scaled_masses(Model& model, double target_dt, double safety_factor, double bulk_viscosity);
 
 /// Added mass arrives at rest: v ← v m_old/m_new node by node (ties are restored by the caller, which can sum

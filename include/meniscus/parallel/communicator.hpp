@@ -4,8 +4,12 @@
 #pragma once
 #include <mpi.h>
 
+#include <cstdint>
 #include <span>
 #include <string>
+#include <vector>
+
+#include "meniscus/core/exact_sum.hpp"
 
 namespace meniscus {
 
@@ -33,6 +37,9 @@ class Communicator {
   double sum(double local) const;  ///< MPI_Allreduce(SUM)
   void sum(std::span<double> values) const;  ///< in place, MPI_Allreduce(SUM)
   void min(std::span<double> values) const;  ///< in place, MPI_Allreduce(MIN)
+  /// In place: exact totals over the ranks (one MPI_Allreduce of their int64 digits; `scratch` is reused so
+  /// that a call in the time step does not allocate).
+  void sum(std::span<ExactSum> values, std::vector<std::int64_t>& scratch) const;
   /// The rank with the smallest `flag` (ties: lowest rank) sends `text` to everyone.
   std::string broadcast_from_lowest(bool has_it, const std::string& text) const;
   void barrier() const;

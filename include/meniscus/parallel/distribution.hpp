@@ -4,9 +4,9 @@
 //
 // Every rank reads the whole mesh (the cases here have at most a few 10⁵ cells); rank 0 partitions it and
 // broadcasts the cell → rank map. A rank owns its cells and every node of them; a node touched by several ranks
-// is duplicated on each and advanced identically, because every rank receives the same nodal sums in the same
-// order: the partial sums of the sharing ranks added in rank order. Ownership (the lowest sharing rank) only
-// decides who counts a node in global sums and who writes it.
+// is duplicated on each and advanced identically, because every rank computes the same nodal sums in the same
+// order (nodal_sum.hpp). Ownership (the lowest sharing rank) decides who adds a node's own terms (loads,
+// contact), who counts it in global sums and who writes it.
 #pragma once
 #include <cstdint>
 #include <span>
@@ -21,53 +21,6 @@ namespace meniscus {
 /// Returns the part of every global cell. Deterministic (fixed seed).
 std::vector<int> partition_cells(const Mesh& mesh, int parts, std::span<const int> weights = {});
 
-/// Sums of nodal partials across ranks (MPI lives here, not in the kernels).
-///
-/// The exchange can be split around work that leaves the shared nodes alone: `begin` sends this rank's partials
-/// of the shared nodes and posts the receives, `finish` waits and adds every sharing rank's partial in rank
-/// order. Between the two the caller may add into any node that is not shared (the interior cells), but must
-/// not touch the shared ones. One exchange is in flight at a time; buffers are sized at construction for up to
-/// `max_components` per node, so neither call allocates.
-class Halo {
- public:
-  static constexpr int max_components = 3;
-
-  Halo() = default;
-  /// `local_to_global` of this rank's nodes; `node_ranks[g]` lists the sorted ranks that touch global node g.
-  Halo(const Communicator& comm, std::span<const std::int64_t> local_to_global,
-       const std::vector<std::vector<int>>& node_ranks);
-
-  /// field[node*components + c] ← Σ over sharing ranks in rank order of their partials. No-op on one rank.
-  void sum(std::vector<double>& field, int components) {
-    begin(field, components);
-    finish(field, components);
-  }
-  /// Packs the shared nodes' partials of `field` and starts their exchange.
-  void begin(const std::vector<double>& field, int components);
-  /// Completes the exchange started by `begin` on the same field: the shared nodes receive their totals.
-  void finish(std::vector<double>& field, int components);
-
-  bool empty() const { return neighbours_.empty(); }
-  /// Local nodes that another rank touches too, increasing.
-  std::span<const std::int32_t> shared_nodes() const { return shared_nodes_; }
-
- private:
-  struct Neighbour {
-    int rank = 0;
-    std::vector<std::int32_t> nodes;  ///< local nodes shared with this rank, by increasing global id
-  };
-  MPI_Comm comm_ = MPI_COMM_SELF;
-  int rank_ = 0;
-  std::vector<Neighbour> neighbours_;
-  /// For each shared local node: where its partial of each sharing rank is, in rank order. -1 = this rank.
-  struct Term { int neighbour; int position; };
-  std::vector<std::int32_t> shared_nodes_;
-  std::vector<std::vector<Term>> terms_;
-  std::vector<std::vector<double>> send_, recv_;  ///< per neighbour, nodes × max_components
-  std::vector<MPI_Request> requests_;             ///< receives, then sends
-  int in_flight_ = 0;                             ///< components of the exchange begun, 0 when none
-};
-
 struct Distribution {
   int rank = 0, size = 1;
   std::vector<std::int64_t> node_global;  ///< local → global node
@@ -76,7 +29,8 @@ struct Distribution {
   std::vector<std::int64_t> cell_global;
   std::vector<std::uint8_t> node_owned;   ///< 1 where this rank counts/writes the node
   std::vector<std::int32_t> owned_nodes;  ///< local indices of owned nodes
-  Halo halo;
+  std::vector<std::int32_t> shared_nodes;        ///< local nodes another rank holds too, increasing
+  std::vector<std::vector<int>> shared_ranks;    ///< per shared node: the sorted ranks that hold it
 };
 
 /// Splits `global` for this rank. On one rank the local mesh is a copy of the global one.

@@ -9,6 +9,7 @@
 #include <variant>
 #include <vector>
 
+#include "meniscus/core/corner_sum.hpp"
 #include "meniscus/core/table.hpp"
 #include "meniscus/element/element_geometry.hpp"
 #include "meniscus/input/deck.hpp"
@@ -52,7 +53,7 @@ struct CellRange {
 };
 
 /// Which cells of every block a kernel pass covers. Boundary cells touch a node that another rank shares; they
-/// are computed first so the halo exchange of those nodes can run while the interior cells are computed.
+/// are computed first so the exchange of those nodes' terms can run while the interior cells are computed.
 enum class CellSubset { all, boundary, interior };
 
 struct Block {
@@ -76,7 +77,7 @@ struct Block {
   std::vector<double> scaled_density;  ///< mechanical density after mass scaling, kg/m³
   std::vector<std::uint8_t> liquid;    ///< 1 when the cell was skipped as fully liquid
 
-  // The cells split for overlapping the halo exchange (set once after the domain decomposition; in cell order,
+  // The cells split for overlapping the exchange of shared nodes (set once after the domain decomposition; in cell order,
   // together covering every cell once). On a rank without neighbours every cell is interior.
   std::vector<CellRange> boundary_cells;  ///< runs of cells touching a shared node
   std::vector<CellRange> interior_cells;  ///< runs of the other cells
@@ -92,8 +93,10 @@ struct FixedTemperature {
 /// Flux or convection on a facet set, lumped to the facet nodes.
 struct SurfaceHeat {
   ThermalBcKind kind = ThermalBcKind::flux;
-  std::vector<std::int32_t> nodes;  ///< facet-node list (a node may repeat across facets)
-  std::vector<double> area;         ///< ∫ N_a dA of each entry, m² (m per unit thickness in 2D)
+  std::vector<std::int32_t> entry_corner;  ///< per facet node: its corner slot in the facet's cell
+  std::vector<double> entry_area;          ///< ∫ N_a dA of each facet node, m² (m per unit thickness in 2D)
+  std::vector<std::int32_t> nodes;  ///< the facet nodes this rank owns, increasing (lump_boundary_terms)
+  std::vector<double> area;         ///< their whole ∫ N_a dA over every facet of the set
   Table1D value;                    ///< flux W/m² vs s
   Table1D h;                        ///< W/(m² K) vs °C
   double ambient = 0.0;
@@ -121,8 +124,10 @@ struct SkewConstraint {
 };
 
 struct PressureLoad {
-  std::vector<std::int32_t> nodes;
-  std::vector<double> area_normal;  ///< ∫ N_a n dA per entry (3 each), outward
+  std::vector<std::int32_t> entry_corner;  ///< per facet node: its corner slot in the facet's cell
+  std::vector<double> entry_area_normal;   ///< ∫ N_a n dA of each facet node (3 each), outward
+  std::vector<std::int32_t> nodes;  ///< the facet nodes this rank owns, increasing (lump_boundary_terms)
+  std::vector<double> area_normal;  ///< their whole ∫ N_a n dA (3 each)
   Table1D value;                    ///< Pa vs s; traction = −p n
 };
 
@@ -168,10 +173,34 @@ struct Model {
   std::vector<SkewConstraint> skew_constraints;  ///< nodes on `symmetry` planes that are not coordinate planes
   std::vector<PressureLoad> pressures;
   OutOfPlane out_of_plane;
+
+  // Nodal sums (core/corner_sum.hpp). At the nodes flagged in gathered_nodes the force and heat kernels write
+  // their values per cell corner into `corner`, [(cell * nodes_per_cell + a) * components + c] in the model's
+  // cell numbering, and the caller gathers the totals in global cell order (NodalSum); at the other nodes they
+  // add straight into model.f and model.heat in cell order. That is the same sequence of additions wherever a
+  // node's cells are all local and computed in global order: everywhere on one rank (no flags), and when
+  // partitioned everywhere but at the shared nodes and the nodes of the cells around them (NodalSum's
+  // interface), which are flagged. Mass scaling and the set-up sums use the corners at every node.
+  std::vector<std::uint8_t> gathered_nodes;  ///< per node, 1: summed from `corner`; empty: none
+  std::vector<double> corner;  ///< scratch of one assembly: cells × nodes_per_cell × up to 3 components
+  CornerGather node_corners;
+  int nodes_per_cell() const { return dim == 2 ? 4 : 8; }
 };
 
-/// Builds the model. The deck must already be validated against the mesh.
+/// Builds the model. The deck must already be validated against the mesh. Its nodal sums (capacities, masses,
+/// boundary areas) are this mesh's; a partitioned run redoes them across ranks with lump_cell_masses and
+/// lump_boundary_terms.
 Model build_model(const Deck& deck, const Mesh& mesh);
+
+/// Lumped capacity and physical mass Σ_e ρ ∫ N_a dV (also resets mass and mass_previous to them).
+void lump_cell_masses(Model& model, const CornerSum& sum);
+/// The surface-heat and pressure areas of the nodes this rank owns (Model::node_owned), summed over every
+/// facet of their sets.
+void lump_boundary_terms(Model& model, const CornerSum& sum);
+
+/// nodal ← nodal + Σ corners (model.corner, `comps` per slot) on one rank, in cell order: for callers that run
+/// the kernels outside a Simulation (tests, benchmarks).
+void add_corner_values(const Model& model, std::vector<double>& nodal, int comps, int stride);
 
 /// Recomputes inverse_mass and inverse_capacity after masses or capacities changed.
 void refresh_inverses(Model& model);

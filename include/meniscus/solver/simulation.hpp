@@ -5,12 +5,13 @@
 //   choose_step → apply_kinematic_bcs → kick_and_drift (v^{n+½} = v^{n−½} + ½(Δt^{n−½}+Δt^{n+½}) a^n,
 //   u^{n+1} = u^n + Δt v^{n+½}, in one pass) → advance_temperatures (forward Euler, sub-stepped) →
 //   add_external_loads → compute_internal_forces (material update at u^{n+1}, T^{n+1}; boundary cells, then the
-//   interior ones while the halo exchange of shared nodes is in flight) → compute_accelerations (a = f/m, ties,
+//   interior ones while the exchange of shared nodes' terms is in flight; nodal sums in global cell order) → compute_accelerations (a = f/m, ties,
 //   out-of-plane DOF) → audit_energy → commit.
 // Temperatures and displacements advance in the same increment without iteration; the gap and the thermal
 // strain couple them through the state of the previous increment.
 #pragma once
 #include <filesystem>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,7 @@
 #include "meniscus/mesh/mesh.hpp"
 #include "meniscus/parallel/communicator.hpp"
 #include "meniscus/parallel/distribution.hpp"
+#include "meniscus/parallel/nodal_sum.hpp"
 #include "meniscus/parallel/row_blocks.hpp"
 #include "meniscus/solver/model.hpp"
 
@@ -64,6 +66,8 @@ struct RunOptions {
 class Simulation {
  public:
   Simulation(const Deck& deck, const Mesh& mesh, const Communicator& comm);
+  Simulation(const Simulation&) = delete;  // the contacts hold nodal_sum_'s address
+  Simulation& operator=(const Simulation&) = delete;
 
   /// Sets the t = 0 state: stress-free material, tangents, masses, accelerations.
   void initialize();
@@ -114,13 +118,20 @@ class Simulation {
   double kick_and_drift(double dt);
   void advance_temperatures(double dt);
   void add_external_loads(double t);
+  /// Around the interior cells of a kernel pass: the nodal sum across ranks (nothing when the kernels scatter).
+  void begin_nodal_sum(double* nodal, int comps, int stride);
+  void finish_nodal_sum(double* nodal, int comps, int stride);
   void compute_accelerations(double dt);
   void audit_energy();
   void resolve_tie_constraints();
   void rescale_masses();
   double owned_enthalpy() const;
   void reduce_step_sums(double ke_local, double enthalpy_local, double boundary_local);
+  void sum_tie_masses();  ///< tie_mass_ from the current masses (exact, one reduction)
   void reduce_limits();
+  /// The SUM reduction across ranks: reduction_[0, exact_count) in place, exactly, and the diagnostics (this
+  /// rank's partial sums in, totals out) in the same message. Nothing to do on one rank.
+  void reduce_sums(std::size_t exact_count, std::span<double> diagnostics);
   std::string describe_limit(const StableStep& local, double global_dt) const;
   std::string describe_cell(int block, int cell) const;
   std::string describe_node(int node) const;
@@ -140,6 +151,7 @@ class Simulation {
   RowRedistribution node_rows_, cell_rows_;  ///< owned nodes / cells → output blocks (plan_output)
   Mesh local_mesh_;   ///< this rank's cells and their nodes
   Model model_;       ///< built on local_mesh_
+  NodalSum nodal_sum_;  ///< corner → node sums in global cell order, across ranks
   std::vector<MoldContact> contacts_;  ///< one per [[contact]]
   double time_ = 0.0, dt_prev_ = 0.0, dt_nominal_ = 0.0;  ///< dt_nominal_: the step before landing cuts
   long steps_ = 0, steps_since_scaling_ = 0, thermal_substeps_ = 0;
@@ -151,7 +163,8 @@ class Simulation {
   StableStep mech_local_, thermal_local_;  ///< this rank's own limits
   std::vector<TieConstraint> tie_constraints_;  ///< per Model::ties entry
   std::vector<double> tie_force_, tie_mass_;    ///< global sums per tie
-  std::vector<double> reduction_;               ///< scratch of the step's SUM reduction
+  std::vector<ExactSum> reduction_;             ///< scratch of the step's SUM reduction
+  std::vector<std::int64_t> reduction_digits_;  ///< its message
   std::vector<double> tie_velocity_;            ///< scratch of the mass-scaling pass
   double kinetic_total_ = 0.0, stored_enthalpy_total_ = 0.0, boundary_heat_total_ = 0.0, boundary_heat_step_ = 0.0;
   double added_mass_ratio_ = 0.0;

@@ -20,14 +20,17 @@ struct StableStep {
   int cell = -1;  ///< local cell index in the block
 };
 
-/// Fills model.heat with the conduction and surface heat flows at the current temperatures, time `t`:
-/// compute_surface_heat, then add_conduction of every cell.
+/// Fills model.heat with the conduction and surface heat flows at the current temperatures, time `t`, on one
+/// rank: compute_surface_heat, add_conduction of every cell, and their sum into the nodes.
 void compute_heat_flow(Model& model, double t);
 
-/// Sets model.heat to the surface flows (flux, convection) at time `t`, zero at the other nodes.
+/// Sets model.heat to the surface flows (flux, convection) at time `t` at the surface nodes this rank owns,
+/// zero at the other nodes.
 void compute_surface_heat(Model& model, double t);
 
-/// Adds the conduction flows of every block's cells in `subset` into model.heat, in cell order.
+/// Adds the conduction flows of every block's cells in `subset` into model.heat in cell order, except at the
+/// nodes flagged in model.gathered_nodes, where it writes them at the cells' corners into model.corner for the
+/// caller to sum.
 void add_conduction(Model& model, CellSubset subset = CellSubset::all);
 
 /// H += Δt Q/C, T = T(H), then prescribed temperatures at t_new. Returns the heat that entered through the
