@@ -217,6 +217,18 @@ constexpr KeyDescriptor schema[] = {
   {"time.progress_interval", K::real, N::optional, "1.0", "s (wall)", non_negative, "",
    "Wall-clock time between progress lines."},
 
+  // ------------------------------------------------------------------ parallel
+  {"parallel", K::section, N::optional, "", "", any, "", "Domain decomposition under mpirun (docs/parallel.md)."},
+  {"parallel.solid_cell_weight", K::real, N::optional, "2.0", "", at_least(1.0), "",
+   "Partition weight of a cell with solid or mushy material (some node below the liquidus) relative to a fully "
+   "liquid one; METIS balances the summed weights. Measured: a solid cell costs 2.0-2.4 times a skipped liquid "
+   "one (docs/parallel.md). 1 weighs every cell alike. Used wherever the partition is made from a state: at a "
+   "restart and at every rebalance (at t = 0 every cell has the initial temperature)."},
+  {"parallel.rebalance_interval", K::real, N::optional, "0.0", "s", non_negative, "",
+   "Simulated time between repartitions from the current state, weighted by solid_cell_weight; 0 never. The "
+   "results keep their bits (they do not depend on the partition), only the balance changes. Needs an output "
+   "directory (the state moves through a checkpoint there)."},
+
   // ------------------------------------------------------------------ output
   {"output", K::section, N::optional, "", "", any, "", "What is written, and when."},
   {"output.interval", K::real, N::optional, "0.0", "s", non_negative, "",

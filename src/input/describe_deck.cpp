@@ -211,6 +211,9 @@ std::string describe_deck(const Deck& deck) {
     w.line("end", list({p.end[0], p.end[1], p.end[2]}), "output.probe[].end");
     w.line("points", fmt::format("{}", p.points), "output.probe[].points");
   }
+  w.header("[parallel]");
+  w.line("solid_cell_weight", num(deck.parallel.solid_cell_weight), "parallel.solid_cell_weight");
+  w.line("rebalance_interval", num(deck.parallel.rebalance_interval), "parallel.rebalance_interval");
   return w.take();
 }
 

@@ -287,6 +287,14 @@ TimeControl read_time(const TomlReader& r, const Section& root) {
   return t;
 }
 
+ParallelConfig read_parallel(const TomlReader& r, const Section& root) {
+  const Section s = r.section(root, "parallel");
+  ParallelConfig p;
+  p.solid_cell_weight = r.real(s, "solid_cell_weight");
+  p.rebalance_interval = r.real(s, "rebalance_interval");
+  return p;
+}
+
 OutputConfig read_output(const TomlReader& r, const Section& root, double end_time) {
   const Section s = r.section(root, "output");
   OutputConfig o;
@@ -363,6 +371,7 @@ Deck parse_deck(const std::filesystem::path& file, const std::vector<std::string
   for (const Section& s : r.section_array(top, "contact")) deck.contacts.push_back(read_contact(r, s));
   deck.time = read_time(r, top);
   deck.output = read_output(r, top, deck.time.end_time);
+  deck.parallel = read_parallel(r, top);
 
   // The temperature range every generated table must cover: 0 to 2000 °C widened to every temperature the deck
   // names, with 100 °C to spare (tables are held constant outside their range).

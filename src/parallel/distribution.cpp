@@ -36,7 +36,7 @@ std::vector<int> partition_cells(const Mesh& mesh, int parts, std::span<const in
   return part;
 }
 
-Mesh distribute_mesh(const Mesh& global, const Communicator& comm, Distribution& dist) {
+Mesh distribute_mesh(const Mesh& global, const Communicator& comm, Distribution& dist, std::span<const int> weights) {
   dist.rank = comm.rank();
   dist.size = comm.size();
   const int ncell = global.num_cells(), nnode = global.num_nodes();
@@ -51,7 +51,7 @@ Mesh distribute_mesh(const Mesh& global, const Communicator& comm, Distribution&
     return global;
   }
   std::vector<int> part(ncell, 0);
-  if (comm.is_root()) part = partition_cells(global, dist.size);
+  if (comm.is_root()) part = partition_cells(global, dist.size, weights);
   MPI_Bcast(part.data(), ncell, MPI_INT, 0, comm.raw());
 
   const int n = nodes_per_cell(global.kind);

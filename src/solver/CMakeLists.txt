@@ -6,6 +6,7 @@ add_library(meniscus_solver STATIC
   simulation.cpp
   run.cpp
   checkpoint.cpp
+  rebalance.cpp
   load_case.cpp
   ../thermal/heat_conduction.cpp
   ../mechanics/internal_force.cpp

@@ -119,27 +119,36 @@ void Simulation::write_checkpoint(const std::filesystem::path& file) const {
     contact_rows.push_back(gather_rows(comm_, {reinterpret_cast<const char*>(cr.data()), cr.size() * 8}, crow * 8, cid,
                                        mesh_.num_nodes()));
   }
-  if (!comm_.is_root()) return;
-  const Scalars sc{time_, dt_prev_, dt_nominal_, steps_, steps_since_scaling_, thermal_substeps_, enthalpy0_,
-                   ke_checkpoint_, added_mass_ratio_, initial_limit_, mech_limit_.dt, thermal_limit_.dt, sums_.gps_force,
-                   sums_.gps_stiffness, energy_, m.out_of_plane};
-  const std::filesystem::path tmp = file.string() + ".tmp";
-  {
-    std::ofstream os(tmp, std::ios::binary);
-    if (!os) throw InputError("cannot write checkpoint " + tmp.string());
-    os.write(magic, sizeof magic);
-    put(os, sc);
-    const std::uint64_t nt = tie_force_.size();
-    put(os, nt);
-    for (std::size_t k = 0; k < nt; ++k) put(os, tie_force_[k]), put(os, tie_mass_[k]);
-    put_bytes(os, nodes);
-    for (std::size_t b = 0; b < cells.size(); ++b) put_bytes(os, cells[b]), put_bytes(os, states[b]);
-    const std::uint64_t nc = contacts_.size();
-    put(os, nc);
-    for (std::size_t k = 0; k < nc; ++k) put(os, contact_heads[k]), put_bytes(os, contact_rows[k]);
-    if (!os) throw InputError("cannot write checkpoint " + tmp.string());
+  // Rank 0 writes; every rank then learns whether it could, so that none goes on waiting for a rank that gave up.
+  std::string error;
+  if (comm_.is_root()) {
+    try {
+      const Scalars sc{time_, dt_prev_, dt_nominal_, steps_, steps_since_scaling_, thermal_substeps_, enthalpy0_,
+                       ke_checkpoint_, added_mass_ratio_, initial_limit_, mech_limit_.dt, thermal_limit_.dt, sums_.gps_force,
+                       sums_.gps_stiffness, energy_, m.out_of_plane};
+      const std::filesystem::path tmp = file.string() + ".tmp";
+      {
+        std::ofstream os(tmp, std::ios::binary);
+        if (!os) throw InputError("cannot write checkpoint " + tmp.string());
+        os.write(magic, sizeof magic);
+        put(os, sc);
+        const std::uint64_t nt = tie_force_.size();
+        put(os, nt);
+        for (std::size_t k = 0; k < nt; ++k) put(os, tie_force_[k]), put(os, tie_mass_[k]);
+        put_bytes(os, nodes);
+        for (std::size_t b = 0; b < cells.size(); ++b) put_bytes(os, cells[b]), put_bytes(os, states[b]);
+        const std::uint64_t nc = contacts_.size();
+        put(os, nc);
+        for (std::size_t k = 0; k < nc; ++k) put(os, contact_heads[k]), put_bytes(os, contact_rows[k]);
+        if (!os) throw InputError("cannot write checkpoint " + tmp.string());
+      }
+      std::filesystem::rename(tmp, file);
+    } catch (const std::exception& ex) {
+      error = ex.what();
+    }
   }
-  std::filesystem::rename(tmp, file);
+  const std::string message = comm_.broadcast_from_lowest(!error.empty(), error);
+  if (!message.empty()) throw InputError(message);
 }
 
 void Simulation::read_checkpoint(const std::filesystem::path& file) {

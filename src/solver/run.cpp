@@ -132,6 +132,27 @@ RunSummary Simulation::run(const RunOptions& opt) {
       throw InputError("--stop-time " + std::to_string(opt.stop_time) + " s is not after the checkpoint time " +
                        std::to_string(time_) + " s of " + opt.restart_dir.string());
   }
+  // Partition weights from the state: a restart repartitions at once, a rebalance interval every so often
+  // (both only when partitioned, with an output directory to move the state through).
+  const ParallelConfig& pc = deck_.parallel;
+  const bool can_rebalance = comm_.size() > 1 && !opt.output_dir.empty();
+  const std::filesystem::path rebalance_file = opt.output_dir / "rebalance.bin";
+  auto rebalance_now = [&]() {
+    const double before = load_imbalance();
+    rebalance(rebalance_file);
+    const double after = load_imbalance();
+    if (opt.progress && root)
+      std::printf("  t %-10.5g s  repartitioned: load imbalance (largest rank / mean, solid cells weighing %g) "
+                  "%.3f -> %.3f\n", time_, pc.solid_cell_weight, before, after);
+  };
+  if (!opt.restart_dir.empty() && can_rebalance && pc.solid_cell_weight != 1.0) {
+    if (root) std::filesystem::create_directories(opt.output_dir);
+    rebalance_now();
+  }
+  if (pc.rebalance_interval > 0.0 && comm_.size() > 1 && opt.output_dir.empty() && root)
+    std::fprintf(stderr, "meniscus: warning: parallel.rebalance_interval needs an output directory; not rebalancing\n");
+  double next_rebalance =
+      pc.rebalance_interval > 0.0 && can_rebalance ? (std::floor(time_ / pc.rebalance_interval) + 1.0) * pc.rebalance_interval : 1e300;
   const double end = opt.stop_time > 0.0 ? std::min(opt.stop_time, tc.end_time) : tc.end_time;
   const bool stopping_early = opt.stop_time > 0.0 && opt.stop_time < tc.end_time;
   // A stop time ends the run at the first step boundary past it (never by shortening a step), so that a
@@ -175,7 +196,7 @@ RunSummary Simulation::run(const RunOptions& opt) {
     }
   } snapshot;
   double snapshot_time = time_;
-  bool have_snapshot = false;
+  bool have_snapshot = false, take_snapshot = true;
 
   interrupt_requested = 0;
   auto previous_handler = std::signal(SIGINT, on_sigint);
@@ -207,7 +228,8 @@ RunSummary Simulation::run(const RunOptions& opt) {
         sum.status = "interrupted";
         break;
       }
-      if (steps_ % 100 == 0) {
+      if (take_snapshot || steps_ % 100 == 0) {
+        take_snapshot = false;
         // Vector assignment reuses the storage after the first copy: no allocation in later passes.
         snapshot.u = model_.u, snapshot.v = model_.v, snapshot.T = model_.T;
         snapshot.stress.resize(model_.blocks.size());
@@ -225,6 +247,12 @@ RunSummary Simulation::run(const RunOptions& opt) {
       if (time_ >= outs[next_out] * (1.0 - 1e-14)) {
         write_output();
         ++next_out;
+      }
+      if (time_ >= next_rebalance && time_ < end * (1.0 - 1e-14)) {
+        rebalance_now();
+        if (writer) plan_output();
+        take_snapshot = true;  // the snapshot holds the old partition's arrays
+        while (next_rebalance <= time_) next_rebalance += pc.rebalance_interval;
       }
       if (time_ >= next_checkpoint && !opt.output_dir.empty()) {
         write_checkpoint(opt.output_dir / "checkpoint.bin");

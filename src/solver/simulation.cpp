@@ -16,11 +16,14 @@
 namespace meniscus {
 
 Simulation::Simulation(const Deck& deck, const Mesh& mesh, const Communicator& comm)
-    : deck_(deck),
-      mesh_(mesh),
-      comm_(comm),
-      local_mesh_(order_boundary_cells_first(distribute_mesh(mesh, comm, dist_), dist_)),
-      model_(build_model(deck, local_mesh_)) {
+    : deck_(deck), mesh_(mesh), comm_(comm) {
+  setup({});
+}
+
+void Simulation::setup(std::span<const int> weights) {
+  dist_ = Distribution{};
+  local_mesh_ = order_boundary_cells_first(distribute_mesh(mesh_, comm_, dist_, weights), dist_);
+  model_ = build_model(deck_, local_mesh_);
   Model& m = model_;
   m.node_owned = dist_.node_owned;
   split_boundary_cells(m, dist_.shared_nodes);
@@ -35,7 +38,7 @@ Simulation::Simulation(const Deck& deck, const Mesh& mesh, const Communicator& c
   nodal_sum_ = NodalSum(comm_, m.node_corners, corner_nodes, dist_.cell_global, dist_.node_global,
                         dist_.node_owned, dist_.shared_nodes, dist_.shared_ranks);
   // The step's kernels add straight into the nodes except on the interface (none on one rank).
-  if (comm.size() > 1) m.gathered_nodes = nodal_sum_.interface_flags();
+  if (comm_.size() > 1) m.gathered_nodes = nodal_sum_.interface_flags();
   // Capacities, masses and boundary areas again, now whole at the shared nodes.
   lump_cell_masses(m, nodal_sum_.as_corner_sum());
   lump_boundary_terms(m, nodal_sum_.as_corner_sum());

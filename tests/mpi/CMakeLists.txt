@@ -17,6 +17,13 @@ meniscus_rank_test(mpi_rank_invariance_weiner_boley_3d ${PROJECT_SOURCE_DIR}/cas
 meniscus_rank_test(mpi_rank_invariance_billet ${PROJECT_SOURCE_DIR}/cases/billet.toml
                    --set time.end=0.1 --set "output.times=[0.05,0.1]")
 
+# Repartitioning from the state (parallel.rebalance_interval, solid_cell_weight, weighted restart) keeps the bits.
+add_test(NAME mpi_rebalance_billet
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/rebalance.sh $<TARGET_FILE:meniscus_cli> $<TARGET_FILE:compare_results>
+                 ${CMAKE_CURRENT_BINARY_DIR}/mpi_rebalance_billet ${PROJECT_SOURCE_DIR}/cases/billet.toml
+                 --set time.end=0.1 --set "output.times=[0.05,0.1]")
+set_tests_properties(mpi_rebalance_billet PROPERTIES LABELS "mpi" TIMEOUT 600 RUN_SERIAL TRUE)
+
 # Block row redistribution for the output slabs, on 1 and 3 ranks.
 meniscus_add_test(NAME test_row_blocks SOURCES test_row_blocks.cpp LIBS meniscus_parallel LABELS mpi)
 add_test(NAME test_row_blocks_np3 COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 3 ${MPIEXEC_PREFLAGS}

@@ -168,6 +168,12 @@ struct OutputConfig {
   std::vector<ProbeConfig> probes;
 };
 
+/// Domain decomposition under mpirun ([parallel]).
+struct ParallelConfig {
+  double solid_cell_weight = 2.0;   ///< partition weight of a cell holding solid or mushy material (liquid: 1)
+  double rebalance_interval = 0.0;  ///< s of simulated time between repartitions from the state; 0 = never
+};
+
 // ---------------------------------------------------------------- the whole deck
 struct Deck {
   std::filesystem::path file;  ///< the deck itself
@@ -180,6 +186,7 @@ struct Deck {
   std::vector<ContactConfig> contacts;  ///< [[contact]]
   TimeControl time;
   OutputConfig output;
+  ParallelConfig parallel;
 
   const MaterialConfig* find_material(const std::string& name) const {
     for (const auto& m : materials) if (m.name == name) return &m;

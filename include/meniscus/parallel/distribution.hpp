@@ -33,8 +33,10 @@ struct Distribution {
   std::vector<std::vector<int>> shared_ranks;    ///< per shared node: the sorted ranks that hold it
 };
 
-/// Splits `global` for this rank. On one rank the local mesh is a copy of the global one.
-Mesh distribute_mesh(const Mesh& global, const Communicator& comm, Distribution& dist);
+/// Splits `global` for this rank (METIS with the global cells' `weights`, read on rank 0; none: uniform). On one
+/// rank the local mesh is a copy of the global one.
+Mesh distribute_mesh(const Mesh& global, const Communicator& comm, Distribution& dist,
+                     std::span<const int> weights = {});
 
 /// Gathers rows (each `row_bytes` long, tagged with global row ids) to rank 0 into a global array of
 /// `global_rows` rows; other ranks get an empty vector.

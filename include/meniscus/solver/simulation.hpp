@@ -112,7 +112,18 @@ class Simulation {
   void write_checkpoint(const std::filesystem::path& file) const;
   void read_checkpoint(const std::filesystem::path& file);
 
+  /// Repartitions from the current state, each cell weighted by parallel.solid_cell_weight when some node is
+  /// below the liquidus (else 1), and moves the state there through a checkpoint at `scratch` (removed
+  /// after). Collective. The run goes on with the same bits (rebalance.cpp).
+  void rebalance(const std::filesystem::path& scratch);
+  /// Largest rank's summed cell weight over the mean (1 = balanced). Collective.
+  double load_imbalance() const;
+
  private:
+  /// Partition (METIS, global cell `weights` on rank 0, none: uniform), local mesh, model and nodal sums.
+  void setup(std::span<const int> weights);
+  /// Partition weight of each local cell from the current temperatures (rebalance.cpp).
+  std::vector<int> cell_weights() const;
   double choose_step(double dt_max);
   void apply_kinematic_bcs(double dt);
   double kick_and_drift(double dt);
