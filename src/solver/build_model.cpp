@@ -109,18 +109,13 @@ void integrate_facets(const Mesh& mesh, const FacetSet& fs, const std::vector<st
 void lump_entries(const Model& m, const CornerSum& sum, const std::vector<std::int32_t>& corners,
                   const std::vector<double>& values, int comps, std::vector<std::int32_t>& nodes,
                   std::vector<double>& totals) {
-  const int npe = m.nodes_per_cell();
-  std::vector<double> corner(static_cast<std::size_t>(m.num_cells) * npe * comps, 0.0);
+  const std::vector<std::int32_t> corner_nodes = model_corner_nodes(m);
+  std::vector<double> corner(corner_nodes.size() * comps, 0.0);
   std::vector<std::uint8_t> touched(m.num_nodes, 0);
   for (std::size_t e = 0; e < corners.size(); ++e) {
     // Two facets of one cell can share a node (a corner cell): they add into the same slot, in facet order.
     for (int c = 0; c < comps; ++c) corner[static_cast<std::size_t>(corners[e]) * comps + c] += values[e * comps + c];
-    const int cell = corners[e] / npe;
-    int node = -1;
-    for (const Block& b : m.blocks)
-      if (cell >= b.first_cell && cell < b.first_cell + b.num_cells())
-        node = b.cells_to_nodes[static_cast<std::size_t>(corners[e] - b.first_cell * npe)];
-    touched[node] = 1;
+    touched[corner_nodes[corners[e]]] = 1;
   }
   std::vector<double> nodal(static_cast<std::size_t>(m.num_nodes) * comps, 0.0);
   sum(corner.data(), comps, nodal.data(), comps);
@@ -155,6 +150,14 @@ void lump_boundary_terms(Model& m, const CornerSum& sum) {
   for (SurfaceHeat& s : m.surface_heat) lump_entries(m, sum, s.entry_corner, s.entry_area, 1, s.nodes, s.area);
   for (PressureLoad& p : m.pressures)
     lump_entries(m, sum, p.entry_corner, p.entry_area_normal, 3, p.nodes, p.area_normal);
+}
+
+std::vector<std::int32_t> model_corner_nodes(const Model& m) {
+  const int npe = m.nodes_per_cell();
+  std::vector<std::int32_t> nodes(static_cast<std::size_t>(m.num_cells) * npe, -1);
+  for (const Block& b : m.blocks)
+    std::copy(b.cells_to_nodes.begin(), b.cells_to_nodes.end(), nodes.begin() + static_cast<std::ptrdiff_t>(b.first_cell) * npe);
+  return nodes;
 }
 
 void add_corner_values(const Model& m, std::vector<double>& nodal, int comps, int stride) {
@@ -224,12 +227,8 @@ Model build_model(const Deck& deck, const Mesh& mesh) {
       throw InputError("mesh node " + std::to_string(mesh.node_source_ids.empty() ? i : mesh.node_source_ids[i]) +
                        " belongs to no block of the deck (every cell group must have a [[block]])");
   // Corner slots of every cell (the model's cell numbering is the mesh's), summed per node in cell order.
-  const int npe = m.nodes_per_cell();
-  std::vector<std::int32_t> corner_nodes(static_cast<std::size_t>(m.num_cells) * npe, -1);
-  for (const Block& b : m.blocks)
-    std::copy(b.cells_to_nodes.begin(), b.cells_to_nodes.end(),
-              corner_nodes.begin() + static_cast<std::ptrdiff_t>(b.first_cell) * npe);
-  m.node_corners = make_corner_gather(corner_nodes, m.num_nodes, npe);
+  const std::vector<std::int32_t> corner_nodes = model_corner_nodes(m);
+  m.node_corners = make_corner_gather(corner_nodes, m.num_nodes, m.nodes_per_cell());
   m.corner.assign(corner_nodes.size() * 3, 0.0);
   const CornerSum local = [&m](const double* corner, int comps, double* nodal, int stride) {
     add_corners(m.node_corners, corner, comps, nodal, stride);

@@ -29,12 +29,8 @@ void Simulation::setup(std::span<const int> weights) {
   split_boundary_cells(m, dist_.shared_nodes);
   // Every nodal sum adds a node's cell corners in global cell order, merged across the ranks that share it, so
   // that each node gets a serial run's bits on any rank count (core/corner_sum.hpp).
-  const int npe = m.nodes_per_cell();
-  std::vector<std::int32_t> corner_nodes(static_cast<std::size_t>(m.num_cells) * npe, -1);
-  for (const Block& b : m.blocks)
-    std::copy(b.cells_to_nodes.begin(), b.cells_to_nodes.end(),
-              corner_nodes.begin() + static_cast<std::ptrdiff_t>(b.first_cell) * npe);
-  m.node_corners = make_corner_gather(corner_nodes, m.num_nodes, npe, dist_.cell_global);
+  const std::vector<std::int32_t> corner_nodes = model_corner_nodes(m);
+  m.node_corners = make_corner_gather(corner_nodes, m.num_nodes, m.nodes_per_cell(), dist_.cell_global);
   nodal_sum_ = NodalSum(comm_, m.node_corners, corner_nodes, dist_.cell_global, dist_.node_global,
                         dist_.node_owned, dist_.shared_nodes, dist_.shared_ranks);
   // The step's kernels add straight into the nodes except on the interface (none on one rank).

@@ -198,6 +198,9 @@ void lump_cell_masses(Model& model, const CornerSum& sum);
 /// facet of their sets.
 void lump_boundary_terms(Model& model, const CornerSum& sum);
 
+/// The node of every corner slot (cell * nodes_per_cell + a), −1 where no block has the cell.
+std::vector<std::int32_t> model_corner_nodes(const Model& model);
+
 /// nodal ← nodal + Σ corners (model.corner, `comps` per slot) on one rank, in cell order: for callers that run
 /// the kernels outside a Simulation (tests, benchmarks).
 void add_corner_values(const Model& model, std::vector<double>& nodal, int comps, int stride);
