@@ -53,7 +53,9 @@ void update_block(Model& m, int block_index, Block& blk, MaterialPoints<M>& mp, 
   const double* v = m.v.data();
   const double* T = m.T.data();
   double* f = m.f.data();
+  // Cells away from the gathered nodes (all of them on one rank) take the plain scatter.
   const std::uint8_t* gathered = m.gathered_nodes.empty() ? nullptr : m.gathered_nodes.data();
+  const std::uint8_t* gathered_cell = m.gathered_cells.empty() ? nullptr : m.gathered_cells.data() + blk.first_cell;
   double* corner = m.corner.data() + static_cast<std::size_t>(blk.first_cell) * n * D;  // D per corner
   // Largest Irons bound ω² = num/ρ in the block, kept as the pair (num, ρ): ρ > 0, so num_c ρ_max > num_max ρ_c
   // compares the quotients without a division per cell.
@@ -90,7 +92,7 @@ void update_block(Model& m, int block_index, Block& blk, MaterialPoints<M>& mp, 
         M::make_stress_free(mp.params, strain_at<D>(b, ue, ez), Tm, mp.new_state[c * np + q]);
       }
       for (int k = 0; k < 6; ++k) sig_out[k] = 0.0;
-      if (gathered)
+      if (gathered_cell && gathered_cell[c])
         for (int k = 0; k < n * D; ++k) corner[static_cast<std::size_t>(c) * n * D + k] = 0.0;
       blk.lame_lambda[c] = 0.0;
       blk.lame_mu[c] = 0.0;
@@ -184,10 +186,15 @@ void update_block(Model& m, int block_index, Block& blk, MaterialPoints<M>& mp, 
         }
       }
     }
-    for (int a = 0; a < n; ++a) {
-      if (gathered && gathered[conn[a]])
-        for (int d = 0; d < D; ++d) corner[(static_cast<std::size_t>(c) * n + a) * D + d] = fe[a * 3 + d];
-      else
+    if (gathered_cell && gathered_cell[c]) {
+      for (int a = 0; a < n; ++a) {
+        if (gathered[conn[a]])
+          for (int d = 0; d < D; ++d) corner[(static_cast<std::size_t>(c) * n + a) * D + d] = fe[a * 3 + d];
+        else
+          for (int d = 0; d < D; ++d) f[conn[a] * 3 + d] += fe[a * 3 + d];
+      }
+    } else {
+      for (int a = 0; a < n; ++a)
         for (int d = 0; d < D; ++d) f[conn[a] * 3 + d] += fe[a * 3 + d];
     }
 

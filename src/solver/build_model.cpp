@@ -152,6 +152,18 @@ void lump_boundary_terms(Model& m, const CornerSum& sum) {
     lump_entries(m, sum, p.entry_corner, p.entry_area_normal, 3, p.nodes, p.area_normal);
 }
 
+void set_gathered_nodes(Model& m, std::vector<std::uint8_t> flags) {
+  m.gathered_nodes = std::move(flags);
+  m.gathered_cells.clear();
+  if (m.gathered_nodes.empty()) return;
+  m.gathered_cells.assign(m.num_cells, 0);
+  const int npe = m.nodes_per_cell();
+  for (const Block& b : m.blocks)
+    for (int c = 0; c < b.num_cells(); ++c)
+      for (int a = 0; a < npe; ++a)
+        if (m.gathered_nodes[b.cells_to_nodes[static_cast<std::size_t>(c) * npe + a]]) m.gathered_cells[b.first_cell + c] = 1;
+}
+
 std::vector<std::int32_t> model_corner_nodes(const Model& m) {
   const int npe = m.nodes_per_cell();
   std::vector<std::int32_t> nodes(static_cast<std::size_t>(m.num_cells) * npe, -1);

@@ -34,7 +34,7 @@ void Simulation::setup(std::span<const int> weights) {
   nodal_sum_ = NodalSum(comm_, m.node_corners, corner_nodes, dist_.cell_global, dist_.node_global,
                         dist_.node_owned, dist_.shared_nodes, dist_.shared_ranks);
   // The step's kernels add straight into the nodes except on the interface (none on one rank).
-  if (comm_.size() > 1) m.gathered_nodes = nodal_sum_.interface_flags();
+  set_gathered_nodes(m, comm_.size() > 1 ? nodal_sum_.interface_flags() : std::vector<std::uint8_t>{});
   // Capacities, masses and boundary areas again, now whole at the shared nodes.
   lump_cell_masses(m, nodal_sum_.as_corner_sum());
   lump_boundary_terms(m, nodal_sum_.as_corner_sum());
@@ -81,8 +81,8 @@ void Simulation::initialize() {
   Model& m = model_;
   // Set-up sums go through the corners at every node, on any rank count (the initial forces are computed
   // several times and summed once, after the loads).
-  std::vector<std::uint8_t> gathered_in_steps(m.num_nodes, 1);
-  m.gathered_nodes.swap(gathered_in_steps);
+  std::vector<std::uint8_t> gathered_in_steps = m.gathered_nodes;
+  set_gathered_nodes(m, std::vector<std::uint8_t>(m.num_nodes, 1));
   make_all_stress_free(m);
   // A zero-length update gives the tangent moduli at t = 0 (and zero force for the stress-free state).
   std::fill(m.f.begin(), m.f.end(), 0.0);
@@ -124,7 +124,7 @@ void Simulation::initialize() {
   add_external_loads(0.0);
   for (MoldContact& c : contacts_) c.add_forces(m, 0.0, 0.0, m.f);
   nodal_sum_.sum(m.corner.data(), m.f.data(), m.dim, 3);
-  m.gathered_nodes.swap(gathered_in_steps);
+  set_gathered_nodes(m, std::move(gathered_in_steps));
   sum_tie_masses();
   reduce_step_sums(0.0, owned_enthalpy(), 0.0);
   reduce_limits();

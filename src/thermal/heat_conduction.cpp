@@ -10,7 +10,7 @@ namespace {
 
 template <int N>
 void conduct_block(const Block& b, CellRange cells, const ThermalMaterial& mat, const double* T, double* Q,
-                   double* corner, const std::uint8_t* gathered) {
+                   double* corner, const std::uint8_t* gathered, const std::uint8_t* gathered_cell) {
   const std::int32_t* conn = b.cells_to_nodes.data() + static_cast<std::size_t>(cells.begin) * N;
   // Q_a = −k Σ_b G_ab T_b = k Σ_{b≠a} c_ab (T_b − T_a) with the pair conductances c_ab = −G_ab (element_geometry.hpp):
   // N(N−1)/2 stored numbers per cell instead of N², and each pair's flow enters its two nodes with opposite signs.
@@ -31,12 +31,16 @@ void conduct_block(const Block& b, CellRange cells, const ThermalMaterial& mat, 
         q[a] += flow;
         q[bb] -= flow;
       }
-    double* out = corner + (static_cast<std::size_t>(b.first_cell) + c) * N;
-    for (int a = 0; a < N; ++a) {
-      if (gathered && gathered[conn[a]])
-        out[a] = k * q[a];
-      else
-        Q[conn[a]] += k * q[a];
+    if (gathered_cell && gathered_cell[c]) {
+      double* out = corner + (static_cast<std::size_t>(b.first_cell) + c) * N;
+      for (int a = 0; a < N; ++a) {
+        if (gathered[conn[a]])
+          out[a] = k * q[a];
+        else
+          Q[conn[a]] += k * q[a];
+      }
+    } else {
+      for (int a = 0; a < N; ++a) Q[conn[a]] += k * q[a];
     }
   }
 }
@@ -61,14 +65,17 @@ void compute_surface_heat(Model& m, double t) {
 void add_conduction(Model& m, CellSubset subset) {
   double* corner = m.corner.data();
   const std::uint8_t* gathered = m.gathered_nodes.empty() ? nullptr : m.gathered_nodes.data();
+  const std::uint8_t* gathered_cells = m.gathered_cells.empty() ? nullptr : m.gathered_cells.data();
   for (const Block& b : m.blocks) {
     const ThermalMaterial& mat = m.thermal_materials[b.thermal_material];
     const CellRange whole{0, b.num_cells()};
     for (const CellRange& cells : cells_of(b, subset, whole)) {
       if (b.geometry.nodes == 4)
-        conduct_block<4>(b, cells, mat, m.T.data(), m.heat.data(), corner, gathered);
+        conduct_block<4>(b, cells, mat, m.T.data(), m.heat.data(), corner, gathered,
+                         gathered_cells ? gathered_cells + b.first_cell : nullptr);
       else
-        conduct_block<8>(b, cells, mat, m.T.data(), m.heat.data(), corner, gathered);
+        conduct_block<8>(b, cells, mat, m.T.data(), m.heat.data(), corner, gathered,
+                         gathered_cells ? gathered_cells + b.first_cell : nullptr);
     }
   }
 }

@@ -182,6 +182,7 @@ struct Model {
   // partitioned everywhere but at the shared nodes and the nodes of the cells around them (NodalSum's
   // interface), which are flagged. Mass scaling and the set-up sums use the corners at every node.
   std::vector<std::uint8_t> gathered_nodes;  ///< per node, 1: summed from `corner`; empty: none
+  std::vector<std::uint8_t> gathered_cells;  ///< per cell, 1 where some node is gathered (set_gathered_nodes)
   std::vector<double> corner;  ///< scratch of one assembly: cells × nodes_per_cell × up to 3 components
   CornerGather node_corners;
   int nodes_per_cell() const { return dim == 2 ? 4 : 8; }
@@ -197,6 +198,10 @@ void lump_cell_masses(Model& model, const CornerSum& sum);
 /// The surface-heat and pressure areas of the nodes this rank owns (Model::node_owned), summed over every
 /// facet of their sets.
 void lump_boundary_terms(Model& model, const CornerSum& sum);
+
+/// Sets model.gathered_nodes to `flags` (empty: none) and model.gathered_cells to match, so that the kernels
+/// take their plain scatter for every cell away from the flagged nodes.
+void set_gathered_nodes(Model& model, std::vector<std::uint8_t> flags);
 
 /// The node of every corner slot (cell * nodes_per_cell + a), −1 where no block has the cell.
 std::vector<std::int32_t> model_corner_nodes(const Model& model);
