@@ -9,6 +9,8 @@
 //   thermal_stable_step, stored_enthalpy, compute_scaled_masses: the per-step (or per-100-step) extras on the 200×200 box.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+
 #include "box_case.hpp"
 #include "meniscus/mechanics/mass_scaling.hpp"
 #include "meniscus/solver/load_case.hpp"
@@ -65,8 +67,8 @@ BENCHMARK_CAPTURE(piece, stored_enthalpy_quad4, [](Model& m) {
   benchmark::DoNotOptimize(stored_enthalpy(m));
 })->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(piece, compute_scaled_masses_quad4, [](Model& m) {
+  std::fill(m.mass.begin(), m.mass.end(), 0.0);
   compute_scaled_masses(m, 1e-4, 0.9, 0.06);
-  add_corner_values(m, m.mass, 1, 1);
   benchmark::DoNotOptimize(m.mass.data());
 })->Unit(benchmark::kMicrosecond);
 

@@ -186,17 +186,8 @@ void update_block(Model& m, int block_index, Block& blk, MaterialPoints<M>& mp, 
         }
       }
     }
-    if (gathered_cell && gathered_cell[c]) {
-      for (int a = 0; a < n; ++a) {
-        if (gathered[conn[a]])
-          for (int d = 0; d < D; ++d) corner[(static_cast<std::size_t>(c) * n + a) * D + d] = fe[a * 3 + d];
-        else
-          for (int d = 0; d < D; ++d) f[conn[a] * 3 + d] += fe[a * 3 + d];
-      }
-    } else {
-      for (int a = 0; a < n; ++a)
-        for (int d = 0; d < D; ++d) f[conn[a] * 3 + d] += fe[a * 3 + d];
-    }
+    deposit_cell<D>(n, conn, fe, 3, f, 3, gathered_cell && gathered_cell[c], gathered,
+                    corner + static_cast<std::size_t>(c) * n * D);
 
     // Irons' bound with the tangent moduli. Δt(ω²) falls monotonically, so the block's limit is that of its
     // largest ω² (first such cell): one division and square root per block instead of one per cell.

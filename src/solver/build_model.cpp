@@ -172,10 +172,6 @@ std::vector<std::int32_t> model_corner_nodes(const Model& m) {
   return nodes;
 }
 
-void add_corner_values(const Model& m, std::vector<double>& nodal, int comps, int stride) {
-  add_corners(m.node_corners, m.corner.data(), comps, nodal.data(), stride);
-}
-
 void refresh_inverses(Model& m) {
   m.inverse_mass.resize(m.mass.size());
   m.inverse_capacity.resize(m.capacity.size());

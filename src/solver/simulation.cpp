@@ -83,6 +83,7 @@ void Simulation::initialize() {
   // several times and summed once, after the loads).
   std::vector<std::uint8_t> gathered_in_steps = m.gathered_nodes;
   set_gathered_nodes(m, std::vector<std::uint8_t>(m.num_nodes, 1));
+  gather_scope_ = NodalSum::Scope::all;
   make_all_stress_free(m);
   // A zero-length update gives the tangent moduli at t = 0 (and zero force for the stress-free state).
   std::fill(m.f.begin(), m.f.end(), 0.0);
@@ -123,8 +124,9 @@ void Simulation::initialize() {
   std::fill(m.f.begin(), m.f.end(), 0.0);
   add_external_loads(0.0);
   for (MoldContact& c : contacts_) c.add_forces(m, 0.0, 0.0, m.f);
-  nodal_sum_.sum(m.corner.data(), m.f.data(), m.dim, 3);
+  sum_nodal(m.f.data(), m.dim, 3);
   set_gathered_nodes(m, std::move(gathered_in_steps));
+  gather_scope_ = NodalSum::Scope::interface;
   sum_tie_masses();
   reduce_step_sums(0.0, owned_enthalpy(), 0.0);
   reduce_limits();
@@ -307,8 +309,12 @@ void Simulation::begin_nodal_sum(double* nodal, int comps, int stride) {
 }
 
 void Simulation::finish_nodal_sum(double* nodal, int comps, int stride) {
-  if (!model_.gathered_nodes.empty())
-    nodal_sum_.finish(model_.corner.data(), nodal, comps, stride, NodalSum::Scope::interface);
+  if (!model_.gathered_nodes.empty()) nodal_sum_.finish(model_.corner.data(), nodal, comps, stride, gather_scope_);
+}
+
+void Simulation::sum_nodal(double* nodal, int comps, int stride) {
+  begin_nodal_sum(nodal, comps, stride);
+  finish_nodal_sum(nodal, comps, stride);
 }
 
 void Simulation::add_external_loads(double t) {
@@ -437,9 +443,12 @@ void Simulation::rescale_masses() {
   // schedule without a forced pass every step (the masses are heavier than needed by that small growth).
   const double now = target_dt();
   const double target = std::max(now, tc.target_dt(time_ + tc.mass_scaling_interval * now));
-  compute_scaled_masses(m, target, tc.safety_factor, tc.bulk_viscosity);
+  // The nodes' own terms (penalty masses) first, then the cells; summed before momentum is conserved.
+  m.mass_previous.swap(m.mass);
+  std::fill(m.mass.begin(), m.mass.end(), 0.0);
   for (MoldContact& c : contacts_) c.add_penalty_masses(m, target, tc.safety_factor);
-  nodal_sum_.sum(m.corner.data(), m.mass.data(), 1, 1);  // before momentum is conserved
+  compute_scaled_masses(m, target, tc.safety_factor, tc.bulk_viscosity);
+  sum_nodal(m.mass.data(), 1, 1);
   refresh_inverses(m);
   // Tie velocities before the change (one per tie; 0 where this rank has none of its nodes).
   const std::size_t nt = m.ties.size();

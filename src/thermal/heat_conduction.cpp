@@ -2,6 +2,7 @@
 #include "meniscus/thermal/heat_conduction.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "meniscus/solver/boundary_cells.hpp"
 
@@ -31,17 +32,9 @@ void conduct_block(const Block& b, CellRange cells, const ThermalMaterial& mat, 
         q[a] += flow;
         q[bb] -= flow;
       }
-    if (gathered_cell && gathered_cell[c]) {
-      double* out = corner + (static_cast<std::size_t>(b.first_cell) + c) * N;
-      for (int a = 0; a < N; ++a) {
-        if (gathered[conn[a]])
-          out[a] = k * q[a];
-        else
-          Q[conn[a]] += k * q[a];
-      }
-    } else {
-      for (int a = 0; a < N; ++a) Q[conn[a]] += k * q[a];
-    }
+    for (int a = 0; a < N; ++a) q[a] *= k;
+    deposit_cell<1>(N, conn, q, 1, Q, 1, gathered_cell && gathered_cell[c], gathered,
+                    corner + (static_cast<std::size_t>(b.first_cell) + c) * N);
   }
 }
 
@@ -81,14 +74,10 @@ void add_conduction(Model& m, CellSubset subset) {
 }
 
 void compute_heat_flow(Model& m, double t) {
+  // A partitioned model gathers some nodes across ranks (Simulation::advance_temperatures does that).
+  if (!m.gathered_nodes.empty()) throw std::logic_error("compute_heat_flow: the model gathers nodes across ranks");
   compute_surface_heat(m, t);
   add_conduction(m, CellSubset::all);
-  if (!m.gathered_nodes.empty()) {
-    std::vector<std::int32_t> nodes;
-    for (int i = 0; i < m.num_nodes; ++i)
-      if (m.gathered_nodes[i]) nodes.push_back(i);
-    add_corners(m.node_corners, m.corner.data(), 1, m.heat.data(), 1, nodes);
-  }
 }
 
 double advance_enthalpy(Model& m, double dt, double t_new) {

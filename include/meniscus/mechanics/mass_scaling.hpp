@@ -11,9 +11,10 @@
 
 namespace meniscus {
 
-/// Sets every cell's scaled density and writes each cell's lumped masses ρ_s ∫N_a dV at its corners into
-/// model.corner; model.mass is zeroed for the caller to add the nodes' own terms (penalty masses) and then the
-/// corners (NodalSum, or add_corner_values on one rank). The previous masses go to model.mass_previous.
+/// Sets every cell's scaled density and adds each cell's lumped masses ρ_s ∫N_a dV into model.mass in cell
+/// order (at the nodes flagged in model.gathered_nodes: at its corners in model.corner, for the NodalSum). The
+/// caller first keeps the old masses (model.mass_previous), zeroes model.mass and adds the nodes' own terms
+/// (penalty masses), so that each node's sum has the fixed order of core/corner_sum.hpp.
 void compute_scaled_masses(Model& model, double target_dt, double safety_factor, double bulk_viscosity);
 
 /// Added mass arrives at rest: v ← v m_old/m_new node by node (ties are restored by the caller, which can sum

@@ -174,13 +174,14 @@ struct Model {
   std::vector<PressureLoad> pressures;
   OutOfPlane out_of_plane;
 
-  // Nodal sums (core/corner_sum.hpp). At the nodes flagged in gathered_nodes the force and heat kernels write
-  // their values per cell corner into `corner`, [(cell * nodes_per_cell + a) * components + c] in the model's
-  // cell numbering, and the caller gathers the totals in global cell order (NodalSum); at the other nodes they
-  // add straight into model.f and model.heat in cell order. That is the same sequence of additions wherever a
+  // Nodal sums (core/corner_sum.hpp). At the nodes flagged in gathered_nodes the force, heat and mass kernels
+  // write their values per cell corner into `corner`, [(cell * nodes_per_cell + a) * components + c] in the
+  // model's cell numbering, and the caller gathers the totals in global cell order (NodalSum); at the other
+  // nodes they add straight into model.f, model.heat and model.mass in cell order (deposit_cell). That is the same sequence of additions wherever a
   // node's cells are all local and computed in global order: everywhere on one rank (no flags), and when
   // partitioned everywhere but at the shared nodes and the nodes of the cells around them (NodalSum's
-  // interface), which are flagged. Mass scaling and the set-up sums use the corners at every node.
+  // interface), which are flagged. The set-up sums (capacities, areas, penalty stiffnesses, and the forces of
+  // Simulation::initialize) use the corners at every node.
   std::vector<std::uint8_t> gathered_nodes;  ///< per node, 1: summed from `corner`; empty: none
   std::vector<std::uint8_t> gathered_cells;  ///< per cell, 1 where some node is gathered (set_gathered_nodes)
   std::vector<double> corner;  ///< scratch of one assembly: cells × nodes_per_cell × up to 3 components
@@ -205,10 +206,6 @@ void set_gathered_nodes(Model& model, std::vector<std::uint8_t> flags);
 
 /// The node of every corner slot (cell * nodes_per_cell + a), −1 where no block has the cell.
 std::vector<std::int32_t> model_corner_nodes(const Model& model);
-
-/// nodal ← nodal + Σ corners (model.corner, `comps` per slot) on one rank, in cell order: for callers that run
-/// the kernels outside a Simulation (tests, benchmarks).
-void add_corner_values(const Model& model, std::vector<double>& nodal, int comps, int stride);
 
 /// Recomputes inverse_mass and inverse_capacity after masses or capacities changed.
 void refresh_inverses(Model& model);

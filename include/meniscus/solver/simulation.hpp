@@ -132,6 +132,7 @@ class Simulation {
   /// Around the interior cells of a kernel pass: the nodal sum across ranks (nothing when the kernels scatter).
   void begin_nodal_sum(double* nodal, int comps, int stride);
   void finish_nodal_sum(double* nodal, int comps, int stride);
+  void sum_nodal(double* nodal, int comps, int stride);  ///< begin + finish
   void compute_accelerations(double dt);
   void audit_energy();
   void resolve_tie_constraints();
@@ -163,6 +164,9 @@ class Simulation {
   Mesh local_mesh_;   ///< this rank's cells and their nodes
   Model model_;       ///< built on local_mesh_
   NodalSum nodal_sum_;  ///< corner → node sums in global cell order, across ranks
+  /// What finish_nodal_sum gathers: the interface in steps; every node during initialize, whose kernels write
+  /// every corner (their forces are summed once, after the loads).
+  NodalSum::Scope gather_scope_ = NodalSum::Scope::interface;
   std::vector<MoldContact> contacts_;  ///< one per [[contact]]
   double time_ = 0.0, dt_prev_ = 0.0, dt_nominal_ = 0.0;  ///< dt_nominal_: the step before landing cuts
   long steps_ = 0, steps_since_scaling_ = 0, thermal_substeps_ = 0;

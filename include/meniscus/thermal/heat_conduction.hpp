@@ -21,7 +21,8 @@ struct StableStep {
 };
 
 /// Fills model.heat with the conduction and surface heat flows at the current temperatures, time `t`, on one
-/// rank: compute_surface_heat, add_conduction of every cell, and their sum into the nodes.
+/// rank (a model that gathers nodes across ranks is refused): compute_surface_heat, then add_conduction of
+/// every cell.
 void compute_heat_flow(Model& model, double t);
 
 /// Sets model.heat to the surface flows (flux, convection) at time `t` at the surface nodes this rank owns,
