@@ -28,6 +28,9 @@ int main(int argc, char** argv) {
   } catch (const meniscus::NumericalError& e) {
     std::fprintf(stderr, "meniscus: numerical failure: %s\n", e.what());
     return meniscus::exit_numerical_error;
+  } catch (const meniscus::OutputError& e) {
+    std::fprintf(stderr, "meniscus: output error: %s\n", e.what());
+    return meniscus::exit_output_error;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "meniscus: internal error: %s\n", e.what());
     return 1;

@@ -8,6 +8,7 @@
 #include "commands.hpp"
 #include "meniscus/core/error.hpp"
 #include "meniscus/input/parse_deck.hpp"
+#include "meniscus/io/output_directory.hpp"
 #include "meniscus/parallel/communicator.hpp"
 #include "meniscus/solver/load_case.hpp"
 #include "meniscus/solver/simulation.hpp"
@@ -53,6 +54,7 @@ void add_run_commands(CLI::App& app, Action& action) {
           std::filesystem::equivalent(opt.restart_dir, opt.output_dir))
         throw InputError("--restart " + run_args.restart + ": write the restarted run to a new folder (-o); its " +
                          "results.h5 starts at the restart time and would replace the earlier steps");
+      prepare_output_directory(opt.output_dir, comm);  // before any work: a folder we cannot write is bad input
       opt.progress = !run_args.quiet;
       opt.stop_time = run_args.stop_time;
       if (comm.is_root() && !run_args.quiet) std::printf("%s\n", describe_deck(c.deck).c_str());

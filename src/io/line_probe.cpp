@@ -7,10 +7,12 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <optional>
 #include <stdexcept>
 
 #include "meniscus/core/error.hpp"
+#include "meniscus/io/durable_file.hpp"
 #include "meniscus/mesh/reference_cell.hpp"
 
 namespace meniscus {
@@ -231,23 +233,27 @@ void LineProbes::write(const std::filesystem::path& dir, int output_index, doubl
     for (const auto& f : cell_fields) add(f, true);
 
     const auto file = folder / fmt::format("{}_{:06d}.csv", probes_[p].name, output_index);
-    std::ofstream out(file);
-    out << header << "\n";
+    std::string out = header + "\n";
     const auto& points = probes_[p].points;
     for (std::size_t i = 0; i < points.size(); ++i) {
-      out << fmt::format("{:.17g},{:.17g},{:.17g},{:.17g}", points[i].distance, points[i].x[0], points[i].x[1],
+      out += fmt::format("{:.17g},{:.17g},{:.17g},{:.17g}", points[i].distance, points[i].x[0], points[i].x[1],
                          points[i].x[2]);
       for (std::size_t k = 0; k < columns.size(); ++k)
-        for (int c = 0; c < widths[k]; ++c) out << fmt::format(",{:.17g}", columns[k][i * widths[k] + c]);
-      out << "\n";
+        for (int c = 0; c < widths[k]; ++c) out += fmt::format(",{:.17g}", columns[k][i * widths[k] + c]);
+      out += "\n";
     }
-    if (!out) throw std::runtime_error(fmt::format("cannot write {}", file.string()));
+    write_file_atomically(file, out);  // a run killed meanwhile leaves no half-written table
   }
+  // times.csv grows by a line per output, rewritten whole so that it too is complete at any moment.
   const auto times = folder / "times.csv";
   const bool fresh = output_index == 0 || !std::filesystem::exists(times);
-  std::ofstream out(times, fresh ? std::ios::trunc : std::ios::app);
-  if (fresh) out << "output_index,time_s\n";
-  out << fmt::format("{},{:.17g}\n", output_index, time);
+  std::string text = "output_index,time_s\n";
+  if (!fresh) {
+    std::ifstream in(times);
+    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  text += fmt::format("{},{:.17g}\n", output_index, time);
+  write_file_atomically(times, text);
 }
 
 }  // namespace meniscus

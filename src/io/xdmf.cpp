@@ -4,8 +4,10 @@
 
 #include <fmt/format.h>
 
-#include <fstream>
+#include <sstream>
 #include <stdexcept>
+
+#include "meniscus/io/durable_file.hpp"
 
 namespace meniscus {
 namespace {
@@ -45,9 +47,8 @@ void write_attribute(std::ostream& out, const XdmfMesh& m, const std::string& gr
 
 void write_xdmf_file(const std::filesystem::path& file, const XdmfMesh& m,
                      const std::vector<ResultsWriter::StepInfo>& steps) {
-  const std::filesystem::path tmp = file.string() + ".tmp";
+  std::ostringstream out;
   {
-    std::ofstream out(tmp);
     const int npc = nodes_per_cell(m.kind);
     const char* topology = m.kind == CellKind::quad4 ? "Quadrilateral" : "Hexahedron";
     out << "<?xml version=\"1.0\" encoding=\"utf-8\"?>\n"
@@ -71,9 +72,8 @@ void write_xdmf_file(const std::filesystem::path& file, const XdmfMesh& m,
       out << "      </Grid>\n";
     }
     out << "    </Grid>\n  </Domain>\n</Xdmf>\n";
-    if (!out) throw std::runtime_error(fmt::format("cannot write {}", tmp.string()));
   }
-  std::filesystem::rename(tmp, file);
+  write_file_atomically(file, out.str());
 }
 
 }  // namespace meniscus

@@ -2,6 +2,7 @@
 #include "meniscus/parallel/communicator.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 
 namespace meniscus {
 
@@ -86,5 +87,10 @@ std::string Communicator::broadcast_from_lowest(bool has_it, const std::string& 
 }
 
 void Communicator::barrier() const { MPI_Barrier(comm_); }
+
+void Communicator::abort(int code) const {
+  MPI_Abort(comm_, code);
+  std::_Exit(code);  // MPI_Abort does not return; this keeps the promise if an MPI ever did
+}
 
 }  // namespace meniscus

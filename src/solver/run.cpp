@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 
 #include "meniscus/core/error.hpp"
+#include "meniscus/io/durable_file.hpp"
 #include "meniscus/io/line_probe.hpp"
 #include "meniscus/io/results_writer.hpp"
 #include "meniscus/solver/simulation.hpp"
@@ -177,7 +178,8 @@ RunSummary Simulation::run(const RunOptions& opt) {
     if (!writer) return;
     fields.collect(*this, deck_.output, probes.has_value());
     writer->write_step(time_, fields.nodes, fields.cells);
-    if (probes && root) probes->write(opt.output_dir, output_index, time_, fields.probe_nodes, fields.probe_cells);
+    if (probes)  // rank 0 writes; all learn whether it could (no rank left waiting for one that gave up)
+      write_on_root(comm_, [&] { probes->write(opt.output_dir, output_index, time_, fields.probe_nodes, fields.probe_cells); });
     ++output_index;
   };
   // "The last good state" for a failure, refreshed every 100 steps: only the fields the output reads change
@@ -294,7 +296,7 @@ RunSummary Simulation::run(const RunOptions& opt) {
       snapshot.swap_with(model_);
       sum.status = std::string("failed: ") + e.what();
       if (root) {
-        std::ofstream(opt.output_dir / "summary.json") << sum.to_json();
+        write_file_atomically(opt.output_dir / "summary.json", sum.to_json());
         std::fprintf(stderr, "meniscus: wrote the last good state (t = %.9g s) to %s\n", snapshot_time,
                      (opt.output_dir / "results.h5").c_str());
       }
@@ -309,7 +311,7 @@ RunSummary Simulation::run(const RunOptions& opt) {
     write_checkpoint(opt.output_dir / "checkpoint.bin");
   if (writer) writer->close();
 
-  if (root && !opt.output_dir.empty()) std::ofstream(opt.output_dir / "summary.json") << sum.to_json();
+  if (root && !opt.output_dir.empty()) write_file_atomically(opt.output_dir / "summary.json", sum.to_json());
   return sum;
 }
 

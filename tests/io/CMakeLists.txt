@@ -1,4 +1,4 @@
-meniscus_add_test(NAME test_io SOURCES test_results_writer.cpp test_line_probe.cpp LIBS meniscus_io LABELS io)
+meniscus_add_test(NAME test_io SOURCES test_results_writer.cpp test_line_probe.cpp test_durable_file.cpp LIBS meniscus_io LABELS io)
 
 # The same binary on 2 ranks: collective HDF5 with the default "rank 0 writes" layout and with per-rank slabs.
 add_test(NAME test_io_np2 COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 ${MPIEXEC_PREFLAGS}

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// Error types. Input errors (bad decks, bad meshes) exit with code 2; numerical failures with code 3.
+// Error types. Input errors (bad decks, bad meshes) exit with code 2; numerical failures with code 3; output that
+// could not be written (disk full, I/O error) with code 4.
 #pragma once
 #include <stdexcept>
 #include <string>
@@ -18,7 +19,15 @@ class NumericalError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// Writing the results failed during a run: disk full, a quota, an I/O error, the folder removed. The message names
+/// the file and the system's reason. The last checkpoint (written to a temporary file and renamed) stays intact.
+class OutputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 inline constexpr int exit_input_error = 2;
 inline constexpr int exit_numerical_error = 3;
+inline constexpr int exit_output_error = 4;
 
 }  // namespace meniscus

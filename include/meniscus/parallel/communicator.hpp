@@ -43,6 +43,9 @@ class Communicator {
   /// The rank with the smallest `flag` (ties: lowest rank) sends `text` to everyone.
   std::string broadcast_from_lowest(bool has_it, const std::string& text) const;
   void barrier() const;
+  /// Ends every rank of the job at once with exit status `code` (MPI_Abort): for a failure one rank meets inside
+  /// a collective operation, where waiting for the others to agree could hang.
+  [[noreturn]] void abort(int code) const;
 
  private:
   MPI_Comm comm_;
