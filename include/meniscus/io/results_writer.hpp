@@ -7,11 +7,24 @@
 //   /mesh/node_source_id    N      int64, gmsh node tag;  /mesh/cell_source_id  E  int64, gmsh element tag
 //   /steps/NNNNNN           attribute time (s); one dataset per field, N or E rows (× components if > 1)
 //
+// Crash safety. results.h5 is a small index of HDF5 external links: /mesh/* → data/mesh.h5 (the /mesh attributes
+// are in the index itself) and /steps/NNNNNN → data/NNNNNN.h5, so that readers (h5py, h5_read.hpp, ParaView through results.xdmf) see the paths above. Each
+// output is written whole into its own data/NNNNNN.h5 and closed; only then is the index rewritten through a
+// temporary file and renamed into place (durable_file.hpp). A run killed at any moment, even inside an HDF5
+// write, so leaves a results.h5 that opens and lists exactly the completed outputs. (One file appended in place
+// does not: HDF5 rewrites its symbol tables, heaps and superblock in place during every flush, and a kill between
+// those writes leaves links to objects that were never written — see docs/robustness.md.)
+//
 // Parallel HDF5 (MPI-IO driver, collective writes). Every rank calls every method with the same field names;
 // each writes the rows [first, first + count) of every dataset from its own arrays. By default rank 0 writes
 // all rows of its mesh and the other ranks none, which is the right thing for a replicated or serial mesh.
 // A parallel run gives every rank the global mesh and its block of rows (OutputPartition::mesh_is_global), so
 // that /mesh comes from the global arrays and the step fields are the per-rank blocks of RowRedistribution.
+//
+// Errors. A file that cannot be written (disk full, I/O error) is an OutputError naming it and the reason. On one
+// rank it is thrown; on several, a failure inside the collective writes ends the job at once (Communicator::abort,
+// exit status 4), since the other ranks may already wait in the next collective call. Files written before stay
+// as they were.
 #pragma once
 #include <cstdint>
 #include <filesystem>
@@ -45,19 +58,21 @@ struct OutputPartition {
 
 class ResultsWriter {
  public:
-  /// Creates `dir` (rank 0) and dir/results.h5, and writes /mesh. Collective.
+  /// Creates `dir` and dir/data (rank 0; stale files of an earlier run there are removed), writes data/mesh.h5 and
+  /// the index results.h5 with no steps. Collective.
   ResultsWriter(const std::filesystem::path& dir, const Mesh& mesh, const Communicator& comm,
                 const OutputPartition& partition = {});
-  ~ResultsWriter();  ///< closes if not closed (errors are swallowed: call close() to see them)
+  ~ResultsWriter();
   ResultsWriter(const ResultsWriter&) = delete;
   ResultsWriter& operator=(const ResultsWriter&) = delete;
 
-  /// Writes /steps/NNNNNN (NNNNNN = num_steps() before the call), flushes the file and rewrites results.xdmf, so
-  /// that a run stopped at any point can be opened. Collective. A field holds the rows this rank writes or all
+  /// Writes data/NNNNNN.h5 (NNNNNN = num_steps() before the call), then links it into results.h5 as /steps/NNNNNN
+  /// and rewrites results.xdmf, so that a run stopped at any point can be opened. Collective. A field holds the rows this rank writes or all
   /// rows of its mesh (owned first; with a global mesh, all its rows, of which the slab is written); any other
   /// size, or a repeated / empty / '/'-containing name, throws std::invalid_argument.
   void write_step(double time, std::span<const FieldView> node_fields, std::span<const FieldView> cell_fields);
-  /// Closes results.h5 and writes results.xdmf (rank 0). Collective; idempotent.
+  /// Ends the writer (later write_step calls throw). Every file is complete after each write_step already, so
+  /// there is nothing left to flush. Idempotent.
   void close();
 
   int num_steps() const { return static_cast<int>(steps_.size()); }
@@ -76,12 +91,19 @@ class ResultsWriter {
   };
 
  private:
-  void write_mesh(const Mesh& mesh, std::span<const std::int64_t> global_node_ids);
+  void write_mesh(std::int64_t file, std::int64_t transfer, const Mesh& mesh,
+                  std::span<const std::int64_t> global_node_ids);
+  void write_mesh_attributes(std::int64_t group) const;  ///< block_names, cell_kind, dimension
+  /// Rewrites results.h5 (rank 0) through a temporary file: /mesh and every step so far, as external links.
+  void write_index() const;
   void write_xdmf() const;
+  /// A failure inside a collective write: thrown as OutputError on one rank, the job ended on several.
+  [[noreturn]] void fail_collective(const std::string& message) const;
 
   std::filesystem::path dir_;
   Communicator comm_;
   CellKind kind_;
+  std::vector<std::string> block_names_;
   std::int64_t local_nodes_ = 0;   ///< nodes of this rank's mesh (owned + ghosts)
   std::int64_t local_cells_ = 0;
   RowRange nodes_, cells_;         ///< this rank's slabs
@@ -90,8 +112,7 @@ class ResultsWriter {
   bool global_mesh_ = false;       ///< OutputPartition::mesh_is_global
   std::int64_t global_nodes_ = 0;  ///< rows of the node datasets
   std::int64_t global_cells_ = 0;  ///< rows of the cell datasets
-  std::int64_t file_ = -1;      ///< HDF5 file id (hid_t; kept out of this header)
-  std::int64_t transfer_ = -1;  ///< HDF5 collective MPI-IO transfer property list
+  bool closed_ = false;
   std::vector<StepInfo> steps_;
 };
 
