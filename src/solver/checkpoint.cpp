@@ -2,67 +2,148 @@
 // Checkpoint/restart in global numbering: rank 0 gathers every array the next step reads and writes one file;
 // on restart every rank reads it and takes its own rows, so a checkpoint written by N ranks restarts on M.
 // Values are raw doubles (native endianness): a restart continues bit for bit.
+//
+// Format 5, in order:
+//   "MNSCKPT5"
+//   the mesh fingerprint (u64) with the node and cell counts (i64 each)   — a restart on another mesh is refused
+//   the deck echo (u64 length + describe_deck text)                        — and one with other physics keys
+//   the scalars (time, steps, step limits, energy audit, out-of-plane DOF)
+//   ties (u64 count, then force and mass per tie)
+//   nodes, then per block its cells and material states, then per contact its head and node rows: each an array
+//     of rows in global order (u64 byte count + bytes)
+//   the FNV-1a checksum (u64) of every byte before it
+// Writing goes through checkpoint.bin.tmp, fsync and rename (durable_file.hpp): a run killed or out of disk while
+// writing keeps its previous checkpoint whole. Reading first verifies the checksum over the whole file, so a
+// truncated or altered file is refused before any of it is used; then every count is checked against this
+// deck and mesh before anything is allocated or copied.
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <string>
 #include <type_traits>
 
+#include <fmt/format.h>
+
 #include "meniscus/core/error.hpp"
+#include "meniscus/core/hash.hpp"
+#include "meniscus/input/deck_diff.hpp"
+#include "meniscus/input/parse_deck.hpp"
+#include "meniscus/io/durable_file.hpp"
+#include "meniscus/mesh/mesh_fingerprint.hpp"
 #include "meniscus/parallel/distribution.hpp"
 #include "meniscus/solver/simulation.hpp"
 
 namespace meniscus {
 namespace {
 
-constexpr char magic[8] = {'M', 'N', 'S', 'C', 'K', 'P', 'T', '4'};
+constexpr char magic[8] = {'M', 'N', 'S', 'C', 'K', 'P', 'T', '5'};
 constexpr int node_row = 15;  // u v a f (3 each), mass, T, H
 constexpr int cell_row = 10;  // stress (6), λ, μ, scaled density, liquid
+constexpr std::size_t max_deck_echo = 64u << 20;  // bytes; far above any deck, far below a bad length's harm
 
+struct MeshHead {
+  std::uint64_t fingerprint;
+  std::int64_t nodes, cells;
+};
+
+/// Every double the step carries from one increment to the next. No bool and no padding-sensitive member: a
+/// damaged file can put any bits here without undefined behaviour (out_of_plane.active comes from the deck).
 struct Scalars {
   double time, dt_prev, dt_nominal;
   long steps, steps_since_scaling, thermal_substeps;
   double enthalpy0, ke_checkpoint, added_mass_ratio, initial_limit, mech_dt, thermal_dt, gps_force, gps_stiffness;
   EnergyAudit energy;
-  OutOfPlane out_of_plane;
+  double oop_strain, oop_rate, oop_acceleration, oop_mass, oop_stiffness, oop_force;
 };
 static_assert(std::is_trivially_copyable_v<Scalars>);
+static_assert(std::is_trivially_copyable_v<EnergyAudit>);
 
-template <class T>
-void put(std::ofstream& os, const T& v) {
-  os.write(reinterpret_cast<const char*>(&v), sizeof(T));
-}
-void put_bytes(std::ofstream& os, const std::vector<char>& b) {
-  const std::uint64_t n = b.size();
-  put(os, n);
-  os.write(b.data(), static_cast<std::streamsize>(n));
-}
+/// Appends to the temporary file and to the checksum.
+struct Out {
+  AtomicFile file;
+  Fnv1a hash;
+  void bytes(const void* p, std::size_t n) {
+    hash.add(p, n);
+    file.write(p, n);
+  }
+  template <class T>
+  void put(const T& v) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    bytes(&v, sizeof v);
+  }
+  void array(const std::vector<char>& b) {
+    put(static_cast<std::uint64_t>(b.size()));
+    bytes(b.data(), b.size());
+  }
+  void finish() {
+    const std::uint64_t sum = hash.value();
+    file.write(&sum, sizeof sum);
+    file.commit();
+  }
+};
 
+/// Reads a checkpoint whose checksum has been verified; every read is bounded by the bytes left.
 struct In {
   std::ifstream is;
-  std::filesystem::path file;
+  std::string name;
+  std::uint64_t left = 0;  ///< bytes before the checksum not yet read
+
+  [[noreturn]] void truncated() const { throw InputError(name + ": truncated checkpoint"); }
+  void bytes(void* p, std::uint64_t n) {
+    if (n > left) truncated();
+    is.read(static_cast<char*>(p), static_cast<std::streamsize>(n));
+    if (!is) truncated();
+    left -= n;
+  }
   template <class T>
   void get(T& v) {
-    is.read(reinterpret_cast<char*>(&v), sizeof(T));
-    if (!is) throw InputError(file.string() + ": truncated checkpoint");
+    static_assert(std::is_trivially_copyable_v<T>);
+    bytes(&v, sizeof v);
   }
-  std::vector<char> bytes_of(std::uint64_t n) {
-    std::vector<char> b(n);
-    is.read(b.data(), static_cast<std::streamsize>(n));
-    if (!is) throw InputError(file.string() + ": truncated checkpoint");
-    return b;
-  }
-  std::vector<char> bytes(std::uint64_t expected) {
+  /// An array whose byte count this deck and mesh fix: anything else is another problem's checkpoint.
+  std::vector<char> array(std::uint64_t expected, const char* what) {
     std::uint64_t n = 0;
     get(n);
     if (n != expected)
-      throw InputError(file.string() + ": checkpoint does not match this deck and mesh (" + std::to_string(n) +
-                       " bytes where " + std::to_string(expected) + " are expected)");
+      throw InputError(fmt::format("{}: checkpoint does not match this deck and mesh ({}: {} bytes where {} are "
+                                   "expected)", name, what, n, expected));
     std::vector<char> b(n);
-    is.read(b.data(), static_cast<std::streamsize>(n));
-    if (!is) throw InputError(file.string() + ": truncated checkpoint");
+    bytes(b.data(), n);
     return b;
   }
 };
+
+/// Checks the trailing checksum of `file` (size bytes) by streaming it once. Throws InputError.
+void verify_checksum(std::ifstream& is, const std::string& name, std::uint64_t size) {
+  if (size < sizeof magic + sizeof(std::uint64_t)) throw InputError(name + ": truncated checkpoint");
+  Fnv1a h;
+  std::vector<char> chunk(1 << 20);
+  is.seekg(0);
+  for (std::uint64_t left = size - sizeof(std::uint64_t); left > 0;) {
+    const std::size_t n = static_cast<std::size_t>(std::min<std::uint64_t>(left, chunk.size()));
+    is.read(chunk.data(), static_cast<std::streamsize>(n));
+    if (!is) throw InputError(name + ": cannot read the checkpoint");
+    h.add(chunk.data(), n);
+    left -= n;
+  }
+  std::uint64_t stored = 0;
+  is.read(reinterpret_cast<char*>(&stored), sizeof stored);
+  if (!is) throw InputError(name + ": cannot read the checkpoint");
+  if (stored != h.value())
+    throw InputError(fmt::format("{}: damaged checkpoint (its checksum does not match its contents: the file was "
+                                 "truncated or altered after it was written); restart from an earlier copy or rerun",
+                                 name));
+  is.seekg(static_cast<std::streamoff>(sizeof magic));
+}
+
+bool finite_scalars(const Scalars& s) {
+  for (double v : {s.time, s.dt_prev, s.dt_nominal, s.enthalpy0, s.ke_checkpoint, s.added_mass_ratio, s.mech_dt,
+                   s.thermal_dt, s.gps_force, s.gps_stiffness, s.oop_strain, s.oop_rate, s.oop_acceleration,
+                   s.oop_mass, s.oop_stiffness, s.oop_force})
+    if (!std::isfinite(v)) return false;
+  return s.time >= 0.0 && s.steps >= 0 && s.steps_since_scaling >= 0 && s.thermal_substeps >= 0;
+}
 
 }  // namespace
 
@@ -123,46 +204,74 @@ void Simulation::write_checkpoint(const std::filesystem::path& file) const {
   std::string error;
   if (comm_.is_root()) {
     try {
+      const OutOfPlane& op = m.out_of_plane;
       const Scalars sc{time_, dt_prev_, dt_nominal_, steps_, steps_since_scaling_, thermal_substeps_, enthalpy0_,
                        ke_checkpoint_, added_mass_ratio_, initial_limit_, mech_limit_.dt, thermal_limit_.dt, sums_.gps_force,
-                       sums_.gps_stiffness, energy_, m.out_of_plane};
-      const std::filesystem::path tmp = file.string() + ".tmp";
-      {
-        std::ofstream os(tmp, std::ios::binary);
-        if (!os) throw InputError("cannot write checkpoint " + tmp.string());
-        os.write(magic, sizeof magic);
-        put(os, sc);
-        const std::uint64_t nt = tie_force_.size();
-        put(os, nt);
-        for (std::size_t k = 0; k < nt; ++k) put(os, tie_force_[k]), put(os, tie_mass_[k]);
-        put_bytes(os, nodes);
-        for (std::size_t b = 0; b < cells.size(); ++b) put_bytes(os, cells[b]), put_bytes(os, states[b]);
-        const std::uint64_t nc = contacts_.size();
-        put(os, nc);
-        for (std::size_t k = 0; k < nc; ++k) put(os, contact_heads[k]), put_bytes(os, contact_rows[k]);
-        if (!os) throw InputError("cannot write checkpoint " + tmp.string());
-      }
-      std::filesystem::rename(tmp, file);
+                       sums_.gps_stiffness, energy_, op.strain, op.rate, op.acceleration, op.mass, op.stiffness, op.force};
+      const MeshHead mh{mesh_fingerprint(mesh_), mesh_.num_nodes(), mesh_.num_cells()};
+      const std::string echo = describe_deck(deck_);
+      Out os{AtomicFile(file), {}};
+      os.bytes(magic, sizeof magic);
+      os.put(mh);
+      os.put(static_cast<std::uint64_t>(echo.size()));
+      os.bytes(echo.data(), echo.size());
+      os.put(sc);
+      os.put(static_cast<std::uint64_t>(tie_force_.size()));
+      for (std::size_t k = 0; k < tie_force_.size(); ++k) os.put(tie_force_[k]), os.put(tie_mass_[k]);
+      os.array(nodes);
+      for (std::size_t b = 0; b < cells.size(); ++b) os.array(cells[b]), os.array(states[b]);
+      os.put(static_cast<std::uint64_t>(contacts_.size()));
+      for (std::size_t k = 0; k < contacts_.size(); ++k) os.put(contact_heads[k]), os.array(contact_rows[k]);
+      os.finish();
     } catch (const std::exception& ex) {
       error = ex.what();
     }
   }
   const std::string message = comm_.broadcast_from_lowest(!error.empty(), error);
-  if (!message.empty()) throw InputError(message);
+  if (!message.empty()) throw OutputError(message);
 }
 
 void Simulation::read_checkpoint(const std::filesystem::path& file) {
-  In in{std::ifstream(file, std::ios::binary), file};
-  if (!in.is) throw InputError(file.string() + ": cannot open checkpoint");
+  In in{std::ifstream(file, std::ios::binary), file.string()};
+  if (!in.is) throw InputError(in.name + ": cannot open checkpoint");
   char head[8];
   in.is.read(head, sizeof head);
-  if (!in.is || std::memcmp(head, magic, sizeof magic - 1) != 0) throw InputError(file.string() + ": not a Meniscus checkpoint");
+  if (!in.is || std::memcmp(head, magic, sizeof magic - 1) != 0) throw InputError(in.name + ": not a Meniscus checkpoint");
   if (head[7] != magic[7])
-    throw InputError(file.string() + ": checkpoint format " + std::string(1, head[7]) + " of another Meniscus version (this one reads format " +
+    throw InputError(in.name + ": checkpoint format " + std::string(1, head[7]) + " of another Meniscus version (this one reads format " +
                      std::string(1, magic[7]) + "); rerun from the start or restart with that version");
+  std::error_code ec;
+  const std::uint64_t size = std::filesystem::file_size(file, ec);
+  if (ec) throw InputError(in.name + ": cannot read the checkpoint: " + ec.message());
+  verify_checksum(in.is, in.name, size);
+  in.left = size - sizeof magic - sizeof(std::uint64_t);
+
+  // Same mesh, same physics: refused up front, naming what differs.
+  MeshHead mh{};
+  in.get(mh);
+  const std::uint64_t fingerprint = mesh_fingerprint(mesh_);
+  if (mh.fingerprint != fingerprint)
+    throw InputError(fmt::format("{}: checkpoint written for another mesh: mesh fingerprint {} there, {} here",
+                                 in.name, describe_fingerprint(mh.fingerprint, mh.nodes, mh.cells),
+                                 describe_fingerprint(fingerprint, mesh_.num_nodes(), mesh_.num_cells())));
+  std::uint64_t echo_size = 0;
+  in.get(echo_size);
+  if (echo_size > std::min<std::uint64_t>(in.left, max_deck_echo)) in.truncated();
+  std::string echo(echo_size, '\0');
+  in.bytes(echo.data(), echo_size);
+  if (const auto diff = restart_deck_differences(echo, describe_deck(deck_)); !diff.empty()) {
+    std::string list;
+    for (std::size_t k = 0; k < diff.size() && k < 12; ++k) list += "\n  " + diff[k];
+    if (diff.size() > 12) list += fmt::format("\n  ... and {} more", diff.size() - 12);
+    throw InputError(fmt::format("{}: checkpoint written with another deck; {} {} (checkpoint → this deck; only "
+                                 "time.end, output, parallel and run-control keys may change on a restart):{}",
+                                 in.name, diff.size(), diff.size() == 1 ? "key differs" : "keys differ", list));
+  }
+
   Model& m = model_;
   Scalars sc;
   in.get(sc);
+  if (!finite_scalars(sc)) throw InputError(in.name + ": checkpoint holds a non-finite or negative time or step count");
   time_ = sc.time, dt_prev_ = sc.dt_prev, dt_nominal_ = sc.dt_nominal, steps_ = sc.steps;
   steps_since_scaling_ = sc.steps_since_scaling, thermal_substeps_ = sc.thermal_substeps;
   enthalpy0_ = sc.enthalpy0, ke_checkpoint_ = sc.ke_checkpoint, added_mass_ratio_ = sc.added_mass_ratio;
@@ -170,14 +279,16 @@ void Simulation::read_checkpoint(const std::filesystem::path& file) {
   mech_limit_.dt = sc.mech_dt, thermal_limit_.dt = sc.thermal_dt;
   sums_.gps_force = sc.gps_force, sums_.gps_stiffness = sc.gps_stiffness;
   energy_ = sc.energy;
-  m.out_of_plane = sc.out_of_plane;
+  OutOfPlane& op = m.out_of_plane;
+  op.strain = sc.oop_strain, op.rate = sc.oop_rate, op.acceleration = sc.oop_acceleration;
+  op.mass = sc.oop_mass, op.stiffness = sc.oop_stiffness, op.force = sc.oop_force;
   std::uint64_t nt = 0;
   in.get(nt);
-  if (nt != m.ties.size()) throw InputError(file.string() + ": checkpoint does not match this deck (ties)");
+  if (nt != m.ties.size()) throw InputError(in.name + ": checkpoint does not match this deck (ties)");
   tie_force_.resize(nt);
   tie_mass_.resize(nt);
   for (std::size_t k = 0; k < nt; ++k) in.get(tie_force_[k]), in.get(tie_mass_[k]);
-  const std::vector<char> nodes = in.bytes(static_cast<std::uint64_t>(mesh_.num_nodes()) * node_row * 8);
+  const std::vector<char> nodes = in.array(static_cast<std::uint64_t>(mesh_.num_nodes()) * node_row * 8, "nodes");
   for (int i = 0; i < m.num_nodes; ++i) {
     double r[node_row];
     std::memcpy(r, &nodes[static_cast<std::size_t>(dist_.node_global[i]) * node_row * 8], sizeof r);
@@ -190,19 +301,20 @@ void Simulation::read_checkpoint(const std::filesystem::path& file) {
   for (Block& b : m.blocks) {
     const CellBlock* gb = mesh_.find_block(b.name);
     const std::uint64_t gcells = gb->num_cells(mesh_.kind);
-    const std::vector<char> cells = in.bytes(gcells * cell_row * 8);
+    const std::vector<char> cells = in.array(gcells * cell_row * 8, "cells");
     for (int c = 0; c < b.num_cells(); ++c) {
       const std::int64_t g = dist_.cell_global[b.first_cell + c] - gb->first_cell;
       double r[cell_row];
       std::memcpy(r, &cells[static_cast<std::size_t>(g) * cell_row * 8], sizeof r);
       for (int k = 0; k < 6; ++k) b.stress[c * 6 + k] = r[k];
       b.lame_lambda[c] = r[6], b.lame_mu[c] = r[7], b.scaled_density[c] = r[8];
-      b.liquid[c] = static_cast<std::uint8_t>(r[9]);
+      if (r[9] != 0.0 && r[9] != 1.0) throw InputError(in.name + ": checkpoint holds a bad liquid-cell flag");
+      b.liquid[c] = r[9] == 1.0 ? 1 : 0;
     }
     std::visit(
         [&](auto& mp) {
           const std::size_t row = sizeof(mp.old_state[0]) * b.geometry.points;
-          const std::vector<char> st = in.bytes(gcells * row);
+          const std::vector<char> st = in.array(gcells * row, "material states");
           for (int c = 0; c < b.num_cells(); ++c) {
             const std::int64_t g = dist_.cell_global[b.first_cell + c] - gb->first_cell;
             std::memcpy(reinterpret_cast<char*>(mp.old_state.data()) + static_cast<std::size_t>(c) * row,
@@ -214,26 +326,27 @@ void Simulation::read_checkpoint(const std::filesystem::path& file) {
   // Mold contact state (see write_checkpoint): the rows of this rank's contact nodes.
   std::uint64_t nc = 0;
   in.get(nc);
-  if (nc != contacts_.size()) throw InputError(file.string() + ": checkpoint does not match this deck (contacts)");
+  if (nc != contacts_.size()) throw InputError(in.name + ": checkpoint does not match this deck (contacts)");
   constexpr int crow = MoldContact::node_state_width + 1;
   for (MoldContact& c : contacts_) {
-    std::array<double, 4> head{};
-    in.get(head);
-    const std::vector<char> rows = in.bytes(static_cast<std::uint64_t>(mesh_.num_nodes()) * crow * 8);
+    std::array<double, 4> chead{};
+    in.get(chead);
+    const std::vector<char> rows = in.array(static_cast<std::uint64_t>(mesh_.num_nodes()) * crow * 8, "contact nodes");
     std::vector<double> state;
     for (int node : c.nodes()) {
       double r[crow];
       std::memcpy(r, &rows[static_cast<std::size_t>(dist_.node_global[node]) * crow * 8], sizeof r);
       if (r[0] != 1.0)
-        throw InputError(file.string() + ": checkpoint does not match this deck (node " +
+        throw InputError(in.name + ": checkpoint does not match this deck (node " +
                          std::to_string(mesh_.node_source_ids.empty() ? dist_.node_global[node]
                                                                       : mesh_.node_source_ids[dist_.node_global[node]]) +
                          " is not a contact node there)");
       state.insert(state.end(), r + 1, r + crow);
     }
-    c.restore_mold({head[0], head[1], head[2]}, comm_.is_root() ? head[3] : 0.0);  // the total counted once
+    c.restore_mold({chead[0], chead[1], chead[2]}, comm_.is_root() ? chead[3] : 0.0);  // the total counted once
     c.load_node_state(state);
   }
+  if (in.left != 0) throw InputError(fmt::format("{}: checkpoint has {} bytes more than this deck and mesh need", in.name, in.left));
 }
 
 }  // namespace meniscus

@@ -1,0 +1,27 @@
+// SPDX-License-Identifier: MIT
+#include "meniscus/mesh/mesh_fingerprint.hpp"
+
+#include <fmt/format.h>
+
+#include "meniscus/core/hash.hpp"
+
+namespace meniscus {
+
+std::uint64_t mesh_fingerprint(const Mesh& mesh) {
+  Fnv1a h;
+  h.add_value(mesh.kind);
+  h.add_array(mesh.coordinates);
+  h.add_value(static_cast<std::uint64_t>(mesh.blocks.size()));
+  for (const CellBlock& b : mesh.blocks) h.add_text(b.name), h.add_array(b.cells_to_nodes);
+  h.add_value(static_cast<std::uint64_t>(mesh.facet_sets.size()));
+  for (const FacetSet& s : mesh.facet_sets) h.add_text(s.name), h.add_array(s.facets_to_nodes);
+  h.add_value(static_cast<std::uint64_t>(mesh.node_sets.size()));
+  for (const NodeSet& s : mesh.node_sets) h.add_text(s.name), h.add_array(s.nodes);
+  return h.value();
+}
+
+std::string describe_fingerprint(std::uint64_t fingerprint, std::int64_t nodes, std::int64_t cells) {
+  return fmt::format("{:016x} ({} nodes, {} cells)", fingerprint, nodes, cells);
+}
+
+}  // namespace meniscus
