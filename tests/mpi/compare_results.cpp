@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: MIT
-// compare_results A.h5 B.h5 TOL [last]: every step of A must exist in B at the same time, with every dataset equal
-// to within TOL relative to the dataset's largest magnitude (TOL = 0: bit for bit). TOL is a number, optionally
+// compare_results A.h5 B.h5 TOL [last|within]: every step of A must exist in B at the same time, with every dataset
+// equal to within TOL relative to the dataset's largest magnitude (TOL = 0: bit for bit). TOL is a number, optionally
 // followed by per-dataset values: "1e-12,stress=1e-6,gap=1e-8". With `last`, only the last
-// step of each file is compared (a restarted run holds only the steps after its restart). /mesh must agree bit for
-// bit (every rank writes its slab of it). Exit 0 when they agree.
+// step of each file is compared (a restarted run holds only the steps after its restart). With `within`, every step
+// of B (none is fine) must be a step of A at the same time and agree with it (a killed or restarted run holds a
+// part of the uninterrupted run's outputs). /mesh must agree bit for bit (every rank writes its slab of it). Exit 0
+// when they agree.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -13,15 +15,17 @@
 #include <map>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "meniscus/io/h5_read.hpp"
 
 int main(int argc, char** argv) {
-  if (argc != 4 && argc != 5) {
-    std::fprintf(stderr, "usage: compare_results A.h5 B.h5 TOL [last]\n");
+  const std::string mode = argc == 5 ? argv[4] : "";
+  if ((argc != 4 && argc != 5) || (argc == 5 && mode != "last" && mode != "within")) {
+    std::fprintf(stderr, "usage: compare_results A.h5 B.h5 TOL [last|within]\n");
     return 2;
   }
-  const bool last_only = argc == 5 && std::string(argv[4]) == "last";
+  const bool last_only = mode == "last", within = mode == "within";
   const std::string a = argv[1], b = argv[2];
   double tol = 0.0;
   std::map<std::string, double> field_tol;
@@ -41,7 +45,21 @@ int main(int argc, char** argv) {
       steps_a = {steps_a.back()};
       steps_b = {steps_b.back()};
     }
-    if (steps_a.empty() || steps_a.size() != steps_b.size()) {
+    if (within) {  // A's steps at B's times, in B's order
+      std::vector<std::string> matched;
+      for (const std::string& sb : steps_b) {
+        const double tb = meniscus::read_attribute(b, "/steps/" + sb, "time");
+        const auto it = std::find_if(steps_a.begin(), steps_a.end(), [&](const std::string& sa) {
+          return meniscus::read_attribute(a, "/steps/" + sa, "time") == tb;
+        });
+        if (it == steps_a.end()) {
+          std::fprintf(stderr, "step %s of %s (t = %.17g s) is not a step of %s\n", sb.c_str(), b.c_str(), tb, a.c_str());
+          return 1;
+        }
+        matched.push_back(*it);
+      }
+      steps_a = matched;
+    } else if (steps_a.empty() || steps_a.size() != steps_b.size()) {
       std::fprintf(stderr, "%s has %zu steps, %s has %zu\n", a.c_str(), steps_a.size(), b.c_str(), steps_b.size());
       return 1;
     }
