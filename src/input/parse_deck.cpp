@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <optional>
 
 #include "meniscus/core/error.hpp"
@@ -324,12 +325,18 @@ OutputConfig read_output(const TomlReader& r, const Section& root, double end_ti
 }  // namespace
 
 Deck parse_deck(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
-  const TomlReader r(file.string());
-  if (!std::filesystem::is_regular_file(file) || !std::ifstream(file))
+  std::ifstream in(file, std::ios::binary);
+  if (!std::filesystem::is_regular_file(file) || !in)
     throw InputError(fmt::format("{}: cannot read the deck file", file.string()));
+  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  return parse_deck_text(text, file, overrides);
+}
+
+Deck parse_deck_text(std::string_view text, const std::filesystem::path& file, const std::vector<std::string>& overrides) {
+  const TomlReader r(file.string());
   toml::table root;
   try {
-    root = toml::parse_file(file.string());
+    root = toml::parse(text, file.string());
   } catch (const toml::parse_error& e) {
     throw InputError(fmt::format("{}:{}:{}: TOML syntax error: {}", file.string(), e.source().begin.line,
                                  e.source().begin.column, e.description()));

@@ -12,6 +12,7 @@
 #pragma once
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "meniscus/input/deck.hpp"
@@ -23,6 +24,10 @@ namespace meniscus {
 /// "material.table1.density=7000", "block[0].integration=full" (a value that is not valid TOML is a string).
 /// Throws InputError.
 Deck parse_deck(const std::filesystem::path& file, const std::vector<std::string>& overrides = {});
+/// The same for deck text already in memory: `file` names it in messages and anchors relative paths (the mesh);
+/// it need not exist.
+Deck parse_deck_text(std::string_view text, const std::filesystem::path& file,
+                     const std::vector<std::string>& overrides = {});
 
 /// Checks the deck's group names against a mesh: blocks need cell groups, flux/convection/pressure need facet
 /// sets, temperature/fixed/displacement/velocity/tie accept any node set; every cell group has a block; `plane`
