@@ -13,6 +13,7 @@
 #include <cmath>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <optional>
 
 #include "meniscus/core/error.hpp"
@@ -243,7 +244,10 @@ MechanicalBc read_mechanical_bc(const TomlReader& r, const Section& s) {
     bc.normal_where = r.ref(r.node(s, "normal"), s.child("normal"));
     const double len = std::sqrt(bc.normal[0] * bc.normal[0] + bc.normal[1] * bc.normal[1] + bc.normal[2] * bc.normal[2]);
     if (!(len > 0.0) || !std::isfinite(len)) r.fail(r.node(s, "normal"), s.child("normal"), "must be a non-zero vector");
-    for (double& c : bc.normal) c /= len;
+    // Normalised once: a normal that is already unit to rounding (the deck echo's) is kept as it is, so that the
+    // echo parses to the same bits (dividing again by a length one ulp off 1 would move them).
+    if (std::abs(len - 1.0) > 4.0 * std::numeric_limits<double>::epsilon())
+      for (double& c : bc.normal) c /= len;
     return bc;
   }
   for (const char* k : {"casting_speed", "liquid_density", "meniscus_depth", "gravity"})
