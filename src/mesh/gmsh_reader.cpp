@@ -23,6 +23,7 @@
 #include "meniscus/core/error.hpp"
 #include "meniscus/mesh/facets.hpp"
 #include "meniscus/mesh/mesh_checks.hpp"
+#include "meniscus/mesh/msh_check.hpp"
 
 namespace meniscus {
 namespace {
@@ -190,6 +191,7 @@ Mesh read_mesh(const std::filesystem::path& file, const MeshOptions& options) {
   if (!(options.scale > 0.0) || !std::isfinite(options.scale))
     throw InputError(fmt::format("{}: mesh scale {} must be positive", fname, options.scale));
   check_parameters(file, options);
+  if (ext == ".msh") check_msh_file(file);  // gmsh trusts what it reads: only a well-formed file goes to it
 
   GmshSession session(options.parameters);
   const ParameterPrelude prelude(file, options.parameters);
