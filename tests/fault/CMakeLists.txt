@@ -14,5 +14,5 @@ foreach(t kill disk_full output_dir checkpoint_mismatch rank_death)
   set_tests_properties(fault_${t} PROPERTIES TIMEOUT 300 LABELS fault)
 endforeach()
 set_tests_properties(fault_disk_full PROPERTIES SKIP_RETURN_CODE 77)  # no tmpfs mount without root
-# The rank-death test starts two ranks and must not share the two cores with another MPI test.
-set_tests_properties(fault_rank_death fault_disk_full PROPERTIES RUN_SERIAL TRUE)
+# These start two ranks and must not share the two cores with another MPI test.
+set_tests_properties(fault_rank_death fault_disk_full fault_kill PROPERTIES RUN_SERIAL TRUE)

@@ -6,22 +6,26 @@ FAULT_DECK=${FAULT_DECK:-$SRC/cases/weiner_boley_2d.toml}
 # Under AddressSanitizer the injector comes before the ASan runtime in the library list, which ASan would refuse.
 [[ -n ${ASAN_OPTIONS:-} ]] && export ASAN_OPTIONS="$ASAN_OPTIONS:verify_asan_link_order=0"
 FAULT_ARGS=(--set time.end=0.4 --set "output.times=[]" --set output.interval=0.05 --set time.checkpoint_every=0.1)
+# FAULT_LAUNCH: a launcher for the killed runs, e.g. (mpirun --oversubscribe -n 2); empty: one process. On several
+# ranks the step files are written collectively by MPI-IO, so the injector then stops a rank inside an H5Dwrite.
+FAULT_LAUNCH=(${FAULT_LAUNCH[@]+"${FAULT_LAUNCH[@]}"})
 
 # fault_reference DIR: the uninterrupted run; sets FAULT_WALL to its wall time in seconds.
 fault_reference() {
   local t0 t1
   t0=$(date +%s.%N)
-  "$MENISCUS" run "$FAULT_DECK" -q "${FAULT_ARGS[@]}" -o "$1" >"$1.out" 2>&1 || fail "reference run $1: $(tail -3 "$1.out")"
+  "${FAULT_LAUNCH[@]}" "$MENISCUS" run "$FAULT_DECK" -q "${FAULT_ARGS[@]}" -o "$1" >"$1.out" 2>&1 ||
+    fail "reference run $1: $(tail -3 "$1.out")"
   t1=$(date +%s.%N)
   FAULT_WALL=$(awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.3f", b - a }')
 }
 
-# fault_count_writes DIR: prints how many write calls the run makes into DIR.
+# fault_count_writes DIR: prints how many write calls the run makes into DIR (the most of any one process).
 fault_count_writes() {
   mkdir -p "$1"
-  KILL_WRITE_MATCH="$(realpath "$1")/" KILL_WRITE_COUNT="$1.count" LD_PRELOAD="$SHIM" \
-    "$MENISCUS" run "$FAULT_DECK" -q "${FAULT_ARGS[@]}" -o "$1" >"$1.out" 2>&1
-  cat "$1.count"
+  KILL_WRITE_MATCH="$(realpath "$1")/" KILL_WRITE_COUNT="$(realpath "$1").count" LD_PRELOAD="$SHIM" \
+    "${FAULT_LAUNCH[@]}" "$MENISCUS" run "$FAULT_DECK" -q "${FAULT_ARGS[@]}" -o "$1" >"$1.out" 2>&1
+  cat "$1".count.* | sort -n | tail -1
 }
 
 # fault_kill_at_write DIR K TORN: the run SIGKILLed at its K-th write into DIR (TORN=1: half of it written).
@@ -29,16 +33,22 @@ fault_kill_at_write() {
   mkdir -p "$1"
   # In a subshell that outlives the kill, so that bash's "Killed" notice stays out of the log.
   (KILL_WRITE_MATCH="$(realpath "$1")/" KILL_AT_WRITE=$2 KILL_WRITE_TORN=$3 LD_PRELOAD="$SHIM" \
-    "$MENISCUS" run "$FAULT_DECK" -q "${FAULT_ARGS[@]}" -o "$1" >"$1.out" 2>&1; exit $?) 2>/dev/null
+    timeout -k 5 120 "${FAULT_LAUNCH[@]}" "$MENISCUS" run "$FAULT_DECK" -q "${FAULT_ARGS[@]}" -o "$1" >"$1.out" 2>&1
+   exit $?) 2>/dev/null
   local rc=$?
+  # 137: killed (mpirun also reports a rank killed by signal 9 as 137); 124 would be a hang of the other rank.
   [[ $rc == 137 ]] || fail "$1: the run was to be killed at write $2 but exited $rc"
 }
 
-# fault_kill_after DIR SECONDS: the run SIGKILLed after SECONDS of wall time.
+# fault_kill_after DIR SECONDS: the run SIGKILLed after SECONDS of wall time (under a launcher: every rank, as in a
+# crash of the machine).
 fault_kill_after() {
-  "$MENISCUS" run "$FAULT_DECK" -q "${FAULT_ARGS[@]}" -o "$1" >"$1.out" 2>&1 &
+  "${FAULT_LAUNCH[@]}" "$MENISCUS" run "$FAULT_DECK" -q "${FAULT_ARGS[@]}" -o "$1" >"$1.out" 2>&1 &
   local pid=$!
   sleep "$2"
+  if ((${#FAULT_LAUNCH[@]} > 0)); then
+    kill -KILL $(pgrep -P "$pid") 2>/dev/null
+  fi
   kill -KILL "$pid" 2>/dev/null
   wait "$pid" 2>/dev/null
 }
@@ -58,7 +68,8 @@ fault_check_killed() {
   ((steps >= xdmf)) || fail "$what: results.h5 lists $steps steps but results.xdmf $xdmf"
   if [[ -e $dir/checkpoint.bin ]]; then
     rm -rf "$dir.R"
-    "$MENISCUS" run "$FAULT_DECK" -q "${FAULT_ARGS[@]}" --restart "$dir" -o "$dir.R" >"$dir.R.out" 2>&1 ||
+    "${FAULT_LAUNCH[@]}" "$MENISCUS" run "$FAULT_DECK" -q "${FAULT_ARGS[@]}" --restart "$dir" -o "$dir.R" \
+      >"$dir.R.out" 2>&1 ||
       fail "$what: restart from $dir/checkpoint.bin failed: $(tail -3 "$dir.R.out")"
     "$COMPARE" REF/results.h5 "$dir.R/results.h5" 0 within >"$dir.R.cmp" 2>&1 ||
       fail "$what: the restart differs from the uninterrupted run: $(cat "$dir.R.cmp")"

@@ -6,7 +6,8 @@
 //   KILL_WRITE_MATCH=results.h5   count writes to files whose path contains this (default "results.h5")
 //   KILL_AT_WRITE=N               kill at the Nth such write (1-based); 0 or unset: never, just count
 //   KILL_WRITE_TORN=1             write the first half of that write's bytes before the kill (a torn write)
-//   KILL_WRITE_COUNT=FILE         at exit, write the number of matching writes to FILE (to size a sweep)
+//   KILL_WRITE_COUNT=FILE         at exit, write the number of matching writes to FILE.<pid> (to size a sweep;
+//                                 one file per process, so that the ranks of an MPI run do not overwrite each other)
 //
 // write, pwrite, writev, pwritev (and the 64-bit names) are intercepted: Open MPI's OMPIO and HDF5's sec2 driver
 // use pwrite/pwritev, std::ofstream uses write/writev.
@@ -130,7 +131,9 @@ ssize_t writev(int fd, const struct iovec* v, int cnt) {
 __attribute__((destructor)) static void report(void) {
   const char* file = getenv("KILL_WRITE_COUNT");
   if (!file || !*file) return;
-  FILE* f = fopen(file, "w");
+  char name[4096];
+  snprintf(name, sizeof name, "%s.%ld", file, (long)getpid());
+  FILE* f = fopen(name, "w");
   if (!f) return;
   fprintf(f, "%ld\n", count);
   fclose(f);
