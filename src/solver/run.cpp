@@ -276,9 +276,13 @@ RunSummary Simulation::run(const RunOptions& opt) {
           const double el = std::chrono::duration<double>(now - wall0).count();
           const double eta = time_ > t0 ? el * (end - time_) / (time_ - t0) : 0.0;
           const double se = energy_.strain + energy_.plastic_work;
-          std::printf("  t %-10.5g s (%5.1f%%)  step %-9ld dt %.3e s [%s]  KE/SE %.2e  added mass %.3g  ETA %.0f s\n",
+          // Heat audit: stored enthalpy change against the heat that entered, relative to the larger.
+          const double heat = std::max(std::abs(energy_.boundary_heat), std::abs(energy_.stored_enthalpy_change));
+          const double heat_error = heat > 0 ? (energy_.stored_enthalpy_change - energy_.boundary_heat) / heat : 0.0;
+          std::printf("  t %-10.5g s (%5.1f%%)  step %-9ld dt %.3e s [%s]  KE/SE %.2e  added mass %.3g  heat balance "
+                      "%.1e  ETA %.0f s\n",
                       time_, 100.0 * time_ / end, steps_, dt_prev_, dt_control_.c_str(),
-                      se > 0 ? energy_.kinetic / se : 0.0, energy_.added_mass_ratio, eta);
+                      se > 0 ? energy_.kinetic / se : 0.0, energy_.added_mass_ratio, heat_error, eta);
           std::fflush(stdout);
         }
       }
