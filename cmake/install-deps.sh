@@ -16,6 +16,7 @@ packages=(
   libtomlplusplus-dev                            # TOML decks with line/column errors
   libcli11-dev                                   # command-line parsing
   libfmt-dev                                     # formatting
+  clang-14 libclang-rt-14-dev                    # libFuzzer for the fuzz preset (tests/fuzz); GCC has none
   python3 python3-numpy python3-matplotlib python3-h5py   # plotting and study scripts
 )
 
