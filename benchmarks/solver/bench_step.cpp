@@ -68,7 +68,7 @@ BENCHMARK_CAPTURE(piece, stored_enthalpy_quad4, [](Model& m) {
 })->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(piece, compute_scaled_masses_quad4, [](Model& m) {
   std::fill(m.mass.begin(), m.mass.end(), 0.0);
-  compute_scaled_masses(m, 1e-4, 0.9, 0.06);
+  compute_scaled_masses(m, NodalSink::direct(m.mass.data(), 1), 1e-4, 0.9, 0.06);
   benchmark::DoNotOptimize(m.mass.data());
 })->Unit(benchmark::kMicrosecond);
 

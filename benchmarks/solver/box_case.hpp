@@ -6,7 +6,7 @@
 #pragma once
 #include <filesystem>
 
-#include "meniscus/core/structured_mesh.hpp"
+#include "meniscus/mesh/structured_mesh.hpp"
 #include "meniscus/input/parse_deck.hpp"
 #include "meniscus/solver/simulation.hpp"
 

@@ -1,10 +1,8 @@
-# Mold contact: rigid mold polylines, penalty contact with Coulomb friction, gap heat transfer (issue 5).
-# It reads and writes the solver's Model arrays (a header-only struct) and calls no solver function, so
-# meniscus_solver can link it without a cycle.
+# Mold contact: rigid mold polylines, penalty contact with Coulomb friction, gap heat transfer.
 add_library(meniscus_contact STATIC
   gap_conductance.cpp
   mold_surface.cpp
   mold_contact.cpp)
 target_include_directories(meniscus_contact PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(meniscus_contact PUBLIC meniscus_core
+target_link_libraries(meniscus_contact PUBLIC meniscus_model meniscus_mesh meniscus_core
                       PRIVATE meniscus_warnings)

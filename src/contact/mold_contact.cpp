@@ -7,6 +7,7 @@
 #include <string>
 
 #include "meniscus/core/error.hpp"
+#include "meniscus/model/stable_step.hpp"
 
 namespace meniscus {
 namespace {
@@ -23,7 +24,7 @@ std::pair<int, int> locate_cell(const Model& m, int global) {
 
 /// Area of a facet in the reference configuration: length (2D, per unit thickness) or quad area (3D).
 double facet_area(const Mesh& mesh, const std::int32_t* fn) {
-  auto X = [&](int node, int d) { return mesh.coordinates[static_cast<std::size_t>(node) * 3 + d]; };
+  auto X = [&](int node, int d) { return node3(mesh.coordinates, node)[d]; };
   if (mesh.dim() == 2) return std::hypot(X(fn[1], 0) - X(fn[0], 0), X(fn[1], 1) - X(fn[0], 1));
   // Half the cross product of the diagonals: exact for a planar quad.
   double p[3], q[3];
@@ -50,7 +51,7 @@ MoldContact::MoldContact(const ContactConfig& c, const Mesh& mesh, const Model& 
   // The strand side of the mold: the centroid of the mesh nodes lies inside the mold cavity.
   std::array<double, 2> centroid{};
   for (int i = 0; i < model.num_nodes; ++i)
-    for (int d = 0; d < 2; ++d) centroid[d] += model.x[static_cast<std::size_t>(i) * 3 + d] / model.num_nodes;
+    for (int d = 0; d < 2; ++d) centroid[d] += node3(model.x, i)[d] / model.num_nodes;
   std::vector<std::array<double, 2>> vertices;
   for (const auto& p : c.mold) vertices.push_back({p[0], p[1]});
   mold_ = MoldSurface(std::move(vertices), c.velocity_x, c.velocity_y, c.taper, c.casting_speed,
@@ -66,7 +67,7 @@ MoldContact::MoldContact(const ContactConfig& c, const Mesh& mesh, const Model& 
     const auto [b, cell] = locate_cell(model, fs->facets_to_cells[f]);
     if (b < 0) throw InputError(c.where.str() + ": facet of '" + c.group + "' bounds no cell of the model");
     const double depth = model.blocks[b].geometry.volume[cell] / A;
-    const std::int32_t* cn = &model.blocks[b].cells_to_nodes[static_cast<std::size_t>(cell) * npe];
+    const std::int32_t* cn = model.blocks[b].nodes_of(cell);
     for (int a = 0; a < nf; ++a) {
       const int k = static_cast<int>(std::find(cn, cn + npe, fn[a]) - cn);
       facet_terms_.push_back({fn[a], b, cell, fs->facets_to_cells[f] * npe + k, A / nf / depth});
@@ -82,15 +83,16 @@ MoldContact::MoldContact(const ContactConfig& c, const Mesh& mesh, const Model& 
     }
   const std::size_t n = nodes_.size();
   stiffness_.assign(n, 0.0);
-  gap_.assign(n, 1e300);
+  gap_.assign(n, unlimited);
   pressure_.assign(n, 0.0);
   friction_force_.assign(n * 3, 0.0);
   mold_.set_time(0.0);
   update_stiffness(model);
   // Initial gaps, so that add_heat before the first add_forces sees the real interface.
   for (std::size_t i = 0; i < n; ++i) {
-    const std::size_t k = static_cast<std::size_t>(nodes_[i]) * 3;
-    gap_[i] = mold_.closest(model.x[k], model.x[k + 1], model.u[k], model.u[k + 1]).gap;
+    const double* X = node3(model.x, nodes_[i]);
+    const double* u = node3(model.u, nodes_[i]);
+    gap_[i] = mold_.closest(X[0], X[1], u[0], u[1]).gap;
   }
 }
 
@@ -178,7 +180,7 @@ void MoldContact::restore_mold(const std::array<double, 3>& state, double fricti
 }
 
 double MoldContact::stable_step(const Model& m) const {
-  double dt = 1e300;
+  double dt = unlimited;
   for (std::size_t i = 0; i < nodes_.size(); ++i)
     if (stiffness_[i] > 0.0) dt = std::min(dt, 2.0 * std::sqrt(m.mass[nodes_[i]] / stiffness_[i]));
   return dt;
@@ -189,8 +191,11 @@ void MoldContact::add_forces(const Model& m, double t, double dt, std::vector<do
   ContactSums s;
   s.friction_work = sums_.friction_work;
   for (std::size_t i = 0; i < nodes_.size(); ++i) {
-    const std::size_t k = static_cast<std::size_t>(nodes_[i]) * 3;
-    const MoldPoint p = mold_.closest(m.x[k], m.x[k + 1], m.u[k], m.u[k + 1]);
+    const double* X = node3(m.x, nodes_[i]);
+    const double* u = node3(m.u, nodes_[i]);
+    const double* v = node3(m.v, nodes_[i]);
+    double* fa = node3(f, nodes_[i]);
+    const MoldPoint p = mold_.closest(X[0], X[1], u[0], u[1]);
     gap_[i] = p.gap;
     double* ft = &friction_force_[i * 3];
     if (p.gap >= 0.0) {
@@ -202,7 +207,7 @@ void MoldContact::add_forces(const Model& m, double t, double dt, std::vector<do
     const double fn = -kp * p.gap;
     const double n[3] = {p.normal[0], p.normal[1], 0.0};
     // Relative tangential velocity of the node over the mold (v at n+½).
-    double vr[3] = {m.v[k] - p.velocity[0], m.v[k + 1] - p.velocity[1], dim_ == 3 ? m.v[k + 2] : 0.0};
+    double vr[3] = {v[0] - p.velocity[0], v[1] - p.velocity[1], dim_ == 3 ? v[2] : 0.0};
     const double vn = vr[0] * n[0] + vr[1] * n[1];
     for (int d = 0; d < 3; ++d) vr[d] -= vn * n[d];
     // Old tangential force rotated into the current tangent plane, then the elastic-slip predictor.
@@ -219,7 +224,7 @@ void MoldContact::add_forces(const Model& m, double t, double dt, std::vector<do
     }
     for (int d = 0; d < 3; ++d) {
       ft[d] = trial[d];
-      f[k + d] += fn * n[d] + trial[d];
+      fa[d] += fn * n[d] + trial[d];
       s.normal_force[d] += fn * n[d];
       s.friction_force[d] += trial[d];
     }
@@ -244,11 +249,11 @@ double MoldContact::add_heat(const Model& m, double t, std::vector<double>& heat
   return total;
 }
 
-std::vector<MoldContact> make_mold_contacts(const Deck& deck, const Mesh& mesh, const Model& model,
-                                            const CornerSum& sum) {
+std::vector<MoldContact> make_mold_contacts(const std::vector<ContactConfig>& contacts, const Mesh& mesh,
+                                            const Model& model, const CornerSum& sum) {
   std::vector<MoldContact> out;
-  out.reserve(deck.contacts.size());
-  for (const ContactConfig& c : deck.contacts) out.emplace_back(c, mesh, model, sum);
+  out.reserve(contacts.size());
+  for (const ContactConfig& c : contacts) out.emplace_back(c, mesh, model, sum);
   return out;
 }
 

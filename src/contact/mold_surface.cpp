@@ -3,13 +3,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace meniscus {
 namespace {
 
 struct Projection {
-  double distance2 = 1e300;
+  double distance2 = std::numeric_limits<double>::infinity();
   double s = 0.0;  ///< 0..1 along the segment
   int segment = -1;
 };

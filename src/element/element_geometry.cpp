@@ -7,7 +7,7 @@
 #include <string>
 
 #include "meniscus/core/error.hpp"
-#include "meniscus/element/shape.hpp"
+#include "meniscus/mesh/reference_cell.hpp"
 
 namespace meniscus {
 namespace {

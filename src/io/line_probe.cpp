@@ -99,22 +99,20 @@ class CellGrid {
   /// Newton on x(ξ) = p: J(ξ) δξ = p − x(ξ). Converges in one step on affine cells, a few on distorted ones.
   template <int D, int N>
   std::optional<ProbePoint> invert(std::size_t c, const Vec3& p) const {
-    std::array<std::array<double, D>, N> x{};
+    double x[N * 3];
     for (int a = 0; a < N; ++a)
-      for (int d = 0; d < D; ++d) x[a][d] = mesh_.coordinates[3 * cells_[c][a] + d];
+      for (int d = 0; d < 3; ++d) x[a * 3 + d] = mesh_.coordinates[3 * cells_[c][a] + d];
     std::array<double, D> xi{};
-    std::array<double, N> n{};
-    std::array<std::array<double, D>, N> dn{};
+    double n[N], dn[N * D];
     for (int it = 0; it < 30; ++it) {
-      if constexpr (D == 2)
-        reference_cell::quad4_shape(xi, n, dn);
-      else
-        reference_cell::hex8_shape(xi, n, dn);
+      shape::values<D>(xi.data(), n);
+      shape::reference_gradients<D>(xi.data(), dn);
       std::array<double, D> r{};
       for (int a = 0; a < N; ++a)
-        for (int d = 0; d < D; ++d) r[d] += n[a] * x[a][d];
+        for (int d = 0; d < D; ++d) r[d] += n[a] * x[a * 3 + d];
       for (int d = 0; d < D; ++d) r[d] = p[d] - r[d];
-      const auto j = reference_cell::jacobian<D, N>(x, dn);
+      double j[D][D];
+      shape::jacobian<D>(x, dn, j);
       const std::array<double, D> step = solve(j, r);
       double change = 0.0;
       for (int d = 0; d < D; ++d) {
@@ -125,10 +123,7 @@ class CellGrid {
     }
     for (int d = 0; d < D; ++d)
       if (!(std::abs(xi[d]) <= 1.0 + inside_tolerance)) return std::nullopt;
-    if constexpr (D == 2)
-      reference_cell::quad4_shape(xi, n, dn);
-    else
-      reference_cell::hex8_shape(xi, n, dn);
+    shape::values<D>(xi.data(), n);
     ProbePoint out;
     out.x = p;
     out.cell = static_cast<std::int32_t>(c);
@@ -139,17 +134,18 @@ class CellGrid {
     return out;
   }
 
-  static std::array<double, 2> solve(const std::array<std::array<double, 2>, 2>& j, const std::array<double, 2>& r) {
-    const double det = reference_cell::determinant(j);
+  static std::array<double, 2> solve(const double (&j)[2][2], const std::array<double, 2>& r) {
+    const double det = shape::determinant<2>(j);
     return {(j[1][1] * r[0] - j[0][1] * r[1]) / det, (j[0][0] * r[1] - j[1][0] * r[0]) / det};
   }
-  static std::array<double, 3> solve(const std::array<std::array<double, 3>, 3>& j, const std::array<double, 3>& r) {
-    const double det = reference_cell::determinant(j);  // Cramer's rule: column d replaced by r
+  static std::array<double, 3> solve(const double (&j)[3][3], const std::array<double, 3>& r) {
+    const double det = shape::determinant<3>(j);  // Cramer's rule: column d replaced by r
     std::array<double, 3> out{};
     for (int d = 0; d < 3; ++d) {
-      auto m = j;
-      for (int i = 0; i < 3; ++i) m[i][d] = r[i];
-      out[d] = reference_cell::determinant(m) / det;
+      double m[3][3];
+      for (int i = 0; i < 3; ++i)
+        for (int k = 0; k < 3; ++k) m[i][k] = k == d ? r[i] : j[i][k];
+      out[d] = shape::determinant<3>(m) / det;
     }
     return out;
   }

@@ -4,8 +4,7 @@
 #include <cmath>
 #include <variant>
 
-#include "meniscus/element/shape.hpp"
-#include "meniscus/solver/boundary_cells.hpp"
+#include "meniscus/mesh/reference_cell.hpp"
 
 namespace meniscus {
 namespace {
@@ -38,8 +37,8 @@ inline Voigt6 strain_at(const double* b, const double* ue, double ez) {
 }
 
 template <class M, int D>
-void update_block(Model& m, int block_index, Block& blk, MaterialPoints<M>& mp, CellRange cells, double dt,
-                  double b1, MechanicsSums& s) {
+void update_block(Model& m, const NodalSink& forces, int block_index, Block& blk, MaterialPoints<M>& mp,
+                  CellRange cells, double dt, double b1, MechanicsSums& s) {
   constexpr int n = shape::Reference<D>::nodes;
   static const GaussShape<D> gauss;
   const ElementGeometry& g = blk.geometry;
@@ -48,15 +47,9 @@ void update_block(Model& m, int block_index, Block& blk, MaterialPoints<M>& mp, 
   const bool gps = D == 2 && blk.plane == PlaneMode::generalized_plane_strain;
   const double ez = gps ? m.out_of_plane.strain : 0.0;
   const double ez_rate = gps ? m.out_of_plane.rate : 0.0;
-  const double xi = b1, damping = std::sqrt(1.0 + xi * xi) - xi;
-  const double* u = m.u.data();
-  const double* v = m.v.data();
+  const double damping = bulk_viscosity_reduction(b1);
   const double* T = m.T.data();
-  double* f = m.f.data();
-  // Cells away from the gathered nodes (all of them on one rank) take the plain scatter.
-  const std::uint8_t* gathered = m.gathered_nodes.empty() ? nullptr : m.gathered_nodes.data();
-  const std::uint8_t* gathered_cell = m.gathered_cells.empty() ? nullptr : m.gathered_cells.data() + blk.first_cell;
-  double* corner = m.corner.data() + static_cast<std::size_t>(blk.first_cell) * n * D;  // D per corner
+  const NodalSink sink = forces;  // a local copy: its pointers stay in registers across the stores to f
   // Largest Irons bound ω² = num/ρ in the block, kept as the pair (num, ρ): ρ > 0, so num_c ρ_max > num_max ρ_c
   // compares the quotients without a division per cell.
   double omega2_num = 0.0, omega2_rho = 1.0;  // Pa/m², kg/m³
@@ -69,31 +62,31 @@ void update_block(Model& m, int block_index, Block& blk, MaterialPoints<M>& mp, 
   int max_iterations = s.max_iterations;
 
   for (int c = cells.begin; c < cells.end; ++c) {
-    const std::int32_t* conn = &blk.cells_to_nodes[static_cast<std::size_t>(c) * n];
+    const std::int32_t* conn = blk.nodes_of(c);
+    const int cell = blk.first_cell + c;
     double ue[n * 3], ve[n * 3], Te[n];
     bool all_liquid = true;
     double Tm = 0.0;
     for (int a = 0; a < n; ++a) {
       const std::int32_t i = conn[a];
+      const double* ui = node3(m.u, i);
+      const double* vi = node3(m.v, i);
       for (int d = 0; d < 3; ++d) {
-        ue[a * 3 + d] = u[i * 3 + d];
-        ve[a * 3 + d] = v[i * 3 + d];
+        ue[a * 3 + d] = ui[d];
+        ve[a * 3 + d] = vi[d];
       }
       Te[a] = T[i];
       Tm += T[i];
       all_liquid = all_liquid && T[i] >= liquidus;
     }
     Tm *= 1.0 / n;
-    double* sig_out = &blk.stress[static_cast<std::size_t>(c) * 6];
+    double* sig_out = blk.stress_of(c);
 
     if (all_liquid && blk.skip_liquid) {
-      for (int q = 0; q < np; ++q) {
-        const double* b = &g.gradient[(static_cast<std::size_t>(c) * np + q) * n * D];
-        M::make_stress_free(mp.params, strain_at<D>(b, ue, ez), Tm, mp.new_state[c * np + q]);
-      }
+      for (int q = 0; q < np; ++q)
+        M::make_stress_free(mp.params, strain_at<D>(g.gradient_of(c, q), ue, ez), Tm, mp.new_state[g.point(c, q)]);
       for (int k = 0; k < 6; ++k) sig_out[k] = 0.0;
-      if (gathered_cell && gathered_cell[c])
-        for (int k = 0; k < n * D; ++k) corner[static_cast<std::size_t>(c) * n * D + k] = 0.0;
+      sink.skip<D>(cell, n, conn);
       blk.lame_lambda[c] = 0.0;
       blk.lame_mu[c] = 0.0;
       blk.liquid[c] = 1;
@@ -106,8 +99,9 @@ void update_block(Model& m, int block_index, Block& blk, MaterialPoints<M>& mp, 
     double lam = 0.0, mu = 0.0;
     const double rho_s = blk.scaled_density[c];
     for (int q = 0; q < np; ++q) {
-      const double* b = &g.gradient[(static_cast<std::size_t>(c) * np + q) * n * D];
-      const double w = g.point_weight[static_cast<std::size_t>(c) * np + q];
+      const std::size_t p = g.point(c, q);
+      const double* b = g.gradient_of(c, q);
+      const double w = g.point_weight[p];
       PointInput in;
       in.strain = strain_at<D>(b, ue, ez);
       in.dt = dt;
@@ -118,7 +112,6 @@ void update_block(Model& m, int block_index, Block& blk, MaterialPoints<M>& mp, 
         for (int a = 0; a < n; ++a) Tq += gauss.N[q][a] * Te[a];
         in.temperature = Tq;
       }
-      const std::size_t p = static_cast<std::size_t>(c) * np + q;
       const PointResponse r = M::update(mp.params, mp.old_state[p], in, mp.new_state[p]);
       if (!r.converged && !s.failed) {
         s.failed = true;
@@ -177,7 +170,7 @@ void update_block(Model& m, int block_index, Block& blk, MaterialPoints<M>& mp, 
     if (nh > 0) {
       khg = blk.hourglass_stiffness * (lam + 2.0 * mu) * g.hourglass_scale[c] / 8.0;
       for (int k = 0; k < nh; ++k) {
-        const double* gam = &g.hourglass[(static_cast<std::size_t>(c) * nh + k) * n];
+        const double* gam = g.hourglass_of(c, k);
         for (int d = 0; d < D; ++d) {
           double qk = 0.0;
           for (int a = 0; a < n; ++a) qk += gam[a] * ue[a * 3 + d];
@@ -186,13 +179,11 @@ void update_block(Model& m, int block_index, Block& blk, MaterialPoints<M>& mp, 
         }
       }
     }
-    deposit_cell<D>(n, conn, fe, 3, f, 3, gathered_cell && gathered_cell[c], gathered,
-                    corner + static_cast<std::size_t>(c) * n * D);
+    sink.deposit<D>(cell, n, conn, fe, 3);
 
     // Irons' bound with the tangent moduli. Δt(ω²) falls monotonically, so the block's limit is that of its
     // largest ω² (first such cell): one division and square root per block instead of one per cell.
-    const double num = lam * g.stab_vol[c] + mu * g.stab_dev[c] +
-                       blk.hourglass_stiffness * (lam + 2.0 * mu) * g.stab_hourglass[c];
+    const double num = irons_bound(g, c, lam, mu, blk.hourglass_stiffness);
     if (num * omega2_rho > omega2_num * rho_s) {
       omega2_num = num;
       omega2_rho = rho_s;
@@ -223,31 +214,39 @@ void for_each_block(Model& m, Fn&& fn) {
 
 }  // namespace
 
-void compute_internal_forces(Model& m, double dt, double b1, MechanicsSums& s, CellSubset subset) {
+void compute_internal_forces(Model& m, const NodalSink& forces, double dt, double b1, MechanicsSums& s,
+                             CellSubset subset) {
   for_each_block(m, [&](int bi, Block& b, auto& mp) {
     using M = typename std::decay_t<decltype(mp)>::model_type;
     const CellRange whole{0, b.num_cells()};
     // One call per run of cells: the sums carry on, and a later run's limit replaces the block's only if lower.
     for (const CellRange& cells : cells_of(b, subset, whole)) {
       if (m.dim == 2)
-        update_block<M, 2>(m, bi, b, mp, cells, dt, b1, s);
+        update_block<M, 2>(m, forces, bi, b, mp, cells, dt, b1, s);
       else
-        update_block<M, 3>(m, bi, b, mp, cells, dt, b1, s);
+        update_block<M, 3>(m, forces, bi, b, mp, cells, dt, b1, s);
     }
   });
+}
+
+void compute_internal_forces(Model& m, double dt, double b1, MechanicsSums& s) {
+  compute_internal_forces(m, NodalSink::direct(m.f.data(), 3), dt, b1, s);
 }
 
 void make_all_stress_free(Model& m) {
   for_each_block(m, [&](int, Block& b, auto& mp) {
     using M = typename std::decay_t<decltype(mp)>::model_type;
-    const int n = b.geometry.nodes, np = b.geometry.points;
-    for (int c = 0; c < b.geometry.cells; ++c) {
+    const ElementGeometry& g = b.geometry;
+    const int n = g.nodes;
+    for (int c = 0; c < g.cells; ++c) {
+      const std::int32_t* conn = b.nodes_of(c);
       double Tm = 0.0;
-      for (int a = 0; a < n; ++a) Tm += m.T[b.cells_to_nodes[static_cast<std::size_t>(c) * n + a]];
+      for (int a = 0; a < n; ++a) Tm += m.T[conn[a]];
       Tm /= n;
-      for (int q = 0; q < np; ++q) {
-        M::make_stress_free(mp.params, voigt_zero, Tm, mp.old_state[static_cast<std::size_t>(c) * np + q]);
-        mp.new_state[static_cast<std::size_t>(c) * np + q] = mp.old_state[static_cast<std::size_t>(c) * np + q];
+      for (int q = 0; q < g.points; ++q) {
+        const std::size_t p = g.point(c, q);
+        M::make_stress_free(mp.params, voigt_zero, Tm, mp.old_state[p]);
+        mp.new_state[p] = mp.old_state[p];
       }
     }
   });
@@ -264,12 +263,13 @@ void gather_point_outputs(const Model& m, std::vector<double>& eqps, std::vector
     std::visit(
         [&](const auto& mp) {
           using M = typename std::decay_t<decltype(mp)>::model_type;
-          const int np = b.geometry.points;
-          for (int c = 0; c < b.geometry.cells; ++c) {
+          const ElementGeometry& g = b.geometry;
+          const int np = g.points;
+          for (int c = 0; c < g.cells; ++c) {
             double e = 0.0;
-            for (int q = 0; q < np; ++q) e += M::equivalent_plastic_strain(mp.old_state[static_cast<std::size_t>(c) * np + q]);
+            for (int q = 0; q < np; ++q) e += M::equivalent_plastic_strain(mp.old_state[g.point(c, q)]);
             eqps[b.first_cell + c] = e / np;
-            law[b.first_cell + c] = M::active_law(mp.old_state[static_cast<std::size_t>(c) * np + np - 1]);
+            law[b.first_cell + c] = M::active_law(mp.old_state[g.point(c, np - 1)]);
           }
         },
         b.material);

@@ -27,11 +27,7 @@ std::array<double, D> check_point(int p) {
   if (p == 2 * corners) return xi;  // centre
   const double s = p < corners ? 1.0 : 1.0 / std::sqrt(3.0);
   const int a = p % corners;
-  if constexpr (D == 2) {
-    for (int i = 0; i < 2; ++i) xi[i] = s * reference_cell::quad4_nodes[a][i];
-  } else {
-    for (int i = 0; i < 3; ++i) xi[i] = s * reference_cell::hex8_nodes[a][i];
-  }
+  for (int i = 0; i < D; ++i) xi[i] = s * shape::Reference<D>::xi[a][i];
   return xi;
 }
 
@@ -61,21 +57,18 @@ double mean_edge_length(const Mesh& mesh, const std::int32_t* nodes) {
 
 template <int D, int N>
 Worst worst_point(const Mesh& mesh, const std::int32_t* nodes) {
-  std::array<std::array<double, D>, N> x{};
+  double x[N * 3];
   for (int a = 0; a < N; ++a)
-    for (int i = 0; i < D; ++i) x[a][i] = mesh.coordinates[3 * nodes[a] + i];
+    for (int i = 0; i < 3; ++i) x[a * 3 + i] = mesh.coordinates[3 * nodes[a] + i];
   const double scale = std::pow(mean_edge_length(mesh, nodes), D);
   const int points = D == 2 ? 4 : 2 * (1 << D) + 1;  // quad4: corners suffice (det J affine)
   Worst w{INFINITY, 0};
   for (int p = 0; p < points; ++p) {
     const auto xi = check_point<D>(p);
-    std::array<double, N> n{};
-    std::array<std::array<double, D>, N> dn{};
-    if constexpr (D == 2)
-      reference_cell::quad4_shape(xi, n, dn);
-    else
-      reference_cell::hex8_shape(xi, n, dn);
-    const double det = reference_cell::determinant(reference_cell::jacobian<D, N>(x, dn)) / scale;
+    double dN[N * D], J[D][D];
+    shape::reference_gradients<D>(xi.data(), dN);
+    shape::jacobian<D>(x, dN, J);
+    const double det = shape::determinant<D>(J) / scale;
     if (!(det >= w.det)) w = {det, p};  // also catches NaN (coincident nodes give scale 0)
   }
   return w;

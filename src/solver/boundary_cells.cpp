@@ -57,30 +57,4 @@ Mesh order_boundary_cells_first(Mesh local, Distribution& dist) {
   return local;
 }
 
-void split_boundary_cells(Model& m, std::span<const std::int32_t> shared_nodes) {
-  const std::vector<std::uint8_t> shared = flag_nodes(m.num_nodes, shared_nodes);
-  for (Block& b : m.blocks) {
-    const int n = b.geometry.nodes;
-    b.boundary_cells.clear();
-    b.interior_cells.clear();
-    for (int c = 0; c < b.num_cells(); ++c) {
-      const bool boundary = touches(&b.cells_to_nodes[static_cast<std::size_t>(c) * n], n, shared);
-      std::vector<CellRange>& runs = boundary ? b.boundary_cells : b.interior_cells;
-      if (!runs.empty() && runs.back().end == c)
-        ++runs.back().end;
-      else
-        runs.push_back({c, c + 1});
-    }
-  }
-}
-
-std::span<const CellRange> cells_of(const Block& b, CellSubset subset, const CellRange& whole) {
-  if (subset == CellSubset::all) return {&whole, 1};
-  // A pass over a subset of a block never split would silently skip every cell.
-  if (b.boundary_cells.empty() && b.interior_cells.empty() && b.num_cells() > 0)
-    throw std::logic_error("block '" + b.name + "': its cells were never split into boundary and interior");
-  return subset == CellSubset::boundary ? std::span<const CellRange>(b.boundary_cells)
-                                        : std::span<const CellRange>(b.interior_cells);
-}
-
 }  // namespace meniscus

@@ -6,8 +6,8 @@
 #include <map>
 
 #include "meniscus/core/error.hpp"
-#include "meniscus/element/shape.hpp"
-#include "meniscus/solver/model.hpp"
+#include "meniscus/mesh/reference_cell.hpp"
+#include "meniscus/solver/build_model.hpp"
 
 namespace meniscus {
 namespace {
@@ -105,79 +105,7 @@ void integrate_facets(const Mesh& mesh, const FacetSet& fs, const std::vector<st
   }
 }
 
-/// Per node: Σ of the entries' values (comps each) over every rank's facets, kept at the nodes this rank owns.
-void lump_entries(const Model& m, const CornerSum& sum, const std::vector<std::int32_t>& corners,
-                  const std::vector<double>& values, int comps, std::vector<std::int32_t>& nodes,
-                  std::vector<double>& totals) {
-  const std::vector<std::int32_t> corner_nodes = model_corner_nodes(m);
-  std::vector<double> corner(corner_nodes.size() * comps, 0.0);
-  std::vector<std::uint8_t> touched(m.num_nodes, 0);
-  for (std::size_t e = 0; e < corners.size(); ++e) {
-    // Two facets of one cell can share a node (a corner cell): they add into the same slot, in facet order.
-    for (int c = 0; c < comps; ++c) corner[static_cast<std::size_t>(corners[e]) * comps + c] += values[e * comps + c];
-    touched[corner_nodes[corners[e]]] = 1;
-  }
-  std::vector<double> nodal(static_cast<std::size_t>(m.num_nodes) * comps, 0.0);
-  sum(corner.data(), comps, nodal.data(), comps);
-  nodes.clear();
-  totals.clear();
-  for (int i = 0; i < m.num_nodes; ++i) {
-    if (!touched[i] || !m.node_owned[i]) continue;
-    nodes.push_back(i);
-    for (int c = 0; c < comps; ++c) totals.push_back(nodal[static_cast<std::size_t>(i) * comps + c]);
-  }
-}
-
 }  // namespace
-
-void lump_cell_masses(Model& m, const CornerSum& sum) {
-  const int npe = m.nodes_per_cell();
-  for (const Block& b : m.blocks)
-    for (int c = 0; c < b.num_cells(); ++c)
-      for (int a = 0; a < npe; ++a) {
-        const std::size_t k = static_cast<std::size_t>(c) * npe + a;
-        m.corner[static_cast<std::size_t>(b.first_cell) * npe + k] = b.density * b.geometry.lumped_weight[k];
-      }
-  m.capacity.assign(m.num_nodes, 0.0);
-  sum(m.corner.data(), 1, m.capacity.data(), 1);
-  m.mass_physical = m.capacity;  // the thermal and the mechanical density are the same ρ
-  m.mass = m.mass_physical;
-  m.mass_previous = m.mass_physical;
-  refresh_inverses(m);
-}
-
-void lump_boundary_terms(Model& m, const CornerSum& sum) {
-  for (SurfaceHeat& s : m.surface_heat) lump_entries(m, sum, s.entry_corner, s.entry_area, 1, s.nodes, s.area);
-  for (PressureLoad& p : m.pressures)
-    lump_entries(m, sum, p.entry_corner, p.entry_area_normal, 3, p.nodes, p.area_normal);
-}
-
-void set_gathered_nodes(Model& m, std::vector<std::uint8_t> flags) {
-  m.gathered_nodes = std::move(flags);
-  m.gathered_cells.clear();
-  if (m.gathered_nodes.empty()) return;
-  m.gathered_cells.assign(m.num_cells, 0);
-  const int npe = m.nodes_per_cell();
-  for (const Block& b : m.blocks)
-    for (int c = 0; c < b.num_cells(); ++c)
-      for (int a = 0; a < npe; ++a)
-        if (m.gathered_nodes[b.cells_to_nodes[static_cast<std::size_t>(c) * npe + a]]) m.gathered_cells[b.first_cell + c] = 1;
-}
-
-std::vector<std::int32_t> model_corner_nodes(const Model& m) {
-  const int npe = m.nodes_per_cell();
-  std::vector<std::int32_t> nodes(static_cast<std::size_t>(m.num_cells) * npe, -1);
-  for (const Block& b : m.blocks)
-    std::copy(b.cells_to_nodes.begin(), b.cells_to_nodes.end(), nodes.begin() + static_cast<std::ptrdiff_t>(b.first_cell) * npe);
-  return nodes;
-}
-
-void refresh_inverses(Model& m) {
-  m.inverse_mass.resize(m.mass.size());
-  m.inverse_capacity.resize(m.capacity.size());
-  for (std::size_t i = 0; i < m.mass.size(); ++i) m.inverse_mass[i] = 1.0 / m.mass[i];
-  for (std::size_t i = 0; i < m.capacity.size(); ++i) m.inverse_capacity[i] = 1.0 / m.capacity[i];
-}
 
 Model build_model(const Deck& deck, const Mesh& mesh) {
   Model m;
@@ -237,10 +165,7 @@ Model build_model(const Deck& deck, const Mesh& mesh) {
   // Corner slots of every cell (the model's cell numbering is the mesh's), summed per node in cell order.
   const std::vector<std::int32_t> corner_nodes = model_corner_nodes(m);
   m.node_corners = make_corner_gather(corner_nodes, m.num_nodes, m.nodes_per_cell());
-  m.corner.assign(corner_nodes.size() * 3, 0.0);
-  const CornerSum local = [&m](const double* corner, int comps, double* nodal, int stride) {
-    add_corners(m.node_corners, corner, comps, nodal, stride);
-  };
+  const CornerSum local = local_corner_sum(m);
   m.node_owned.assign(m.num_nodes, 1);  // a distributed run marks its shared, not-owned nodes
   lump_cell_masses(m, local);
   m.out_of_plane.active = any_gps;
@@ -299,7 +224,10 @@ Model build_model(const Deck& deck, const Mesh& mesh) {
       if (d >= m.dim)
         throw InputError(bc.where.str() + ": component z does not exist in a 2D model (use the block's plane mode)");
       if (bc.kind == MechanicalBcKind::tie) {
-        m.ties.push_back(Tie{ns.nodes, d});
+        Tie tie;
+        tie.nodes = ns.nodes;
+        tie.component = d;
+        m.ties.push_back(std::move(tie));
         continue;
       }
       KinematicBc k{bc.kind, {}, bc.value};
@@ -333,6 +261,36 @@ Model build_model(const Deck& deck, const Mesh& mesh) {
   }
   lump_boundary_terms(m, local);
   return m;
+}
+
+}  // namespace meniscus
+
+namespace meniscus {
+
+void resolve_tie_constraints(const Deck& deck, const Mesh& mesh, Model& m) {
+  // Whether a tie contains a kinematically constrained node is decided on the global mesh, so that every rank
+  // agrees even when the constrained node lives elsewhere. The tie then follows that boundary condition.
+  std::size_t k = 0;
+  for (const MechanicalBc& tie : deck.mechanical_bcs) {
+    if (tie.kind != MechanicalBcKind::tie) continue;
+    const NodeSet* tn = mesh.find_node_set(tie.group);
+    for (int d = 0; d < 3; ++d) {
+      if (!tie.components[d]) continue;
+      Tie& t = m.ties.at(k++);
+      for (const MechanicalBc& bc : deck.mechanical_bcs) {
+        if (bc.kind == MechanicalBcKind::tie || bc.kind == MechanicalBcKind::pressure || !bc.components[d]) continue;
+        const NodeSet* bn = mesh.find_node_set(bc.group);
+        bool overlap = false;
+        for (int node : tn->nodes) overlap = overlap || std::binary_search(bn->nodes.begin(), bn->nodes.end(), node);
+        if (overlap) {
+          t.constrained = true;
+          t.kind = bc.kind;
+          t.value = bc.value;
+          break;
+        }
+      }
+    }
+  }
 }
 
 }  // namespace meniscus

@@ -124,17 +124,17 @@ void Simulation::write_checkpoint(const std::filesystem::path& file) const {
   if (comm_.is_root()) {
     try {
       const Scalars sc{time_, dt_prev_, dt_nominal_, steps_, steps_since_scaling_, thermal_substeps_, enthalpy0_,
-                       ke_checkpoint_, added_mass_ratio_, initial_limit_, mech_limit_.dt, thermal_limit_.dt, sums_.gps_force,
-                       sums_.gps_stiffness, energy_, m.out_of_plane};
+                       ke_checkpoint_, energy_.added_mass_ratio, initial_limit_, mech_limit_.dt, thermal_limit_.dt,
+                       totals_.out_of_plane_force, totals_.out_of_plane_stiffness, energy_, m.out_of_plane};
       const std::filesystem::path tmp = file.string() + ".tmp";
       {
         std::ofstream os(tmp, std::ios::binary);
         if (!os) throw InputError("cannot write checkpoint " + tmp.string());
         os.write(magic, sizeof magic);
         put(os, sc);
-        const std::uint64_t nt = tie_force_.size();
+        const std::uint64_t nt = totals_.tie_force.size();
         put(os, nt);
-        for (std::size_t k = 0; k < nt; ++k) put(os, tie_force_[k]), put(os, tie_mass_[k]);
+        for (std::size_t k = 0; k < nt; ++k) put(os, totals_.tie_force[k]), put(os, masses_.tie_mass[k]);
         put_bytes(os, nodes);
         for (std::size_t b = 0; b < cells.size(); ++b) put_bytes(os, cells[b]), put_bytes(os, states[b]);
         const std::uint64_t nc = contacts_.size();
@@ -165,18 +165,19 @@ void Simulation::read_checkpoint(const std::filesystem::path& file) {
   in.get(sc);
   time_ = sc.time, dt_prev_ = sc.dt_prev, dt_nominal_ = sc.dt_nominal, steps_ = sc.steps;
   steps_since_scaling_ = sc.steps_since_scaling, thermal_substeps_ = sc.thermal_substeps;
-  enthalpy0_ = sc.enthalpy0, ke_checkpoint_ = sc.ke_checkpoint, added_mass_ratio_ = sc.added_mass_ratio;
+  enthalpy0_ = sc.enthalpy0, ke_checkpoint_ = sc.ke_checkpoint;
   initial_limit_ = sc.initial_limit;
   mech_limit_.dt = sc.mech_dt, thermal_limit_.dt = sc.thermal_dt;
-  sums_.gps_force = sc.gps_force, sums_.gps_stiffness = sc.gps_stiffness;
+  totals_.out_of_plane_force = sc.gps_force, totals_.out_of_plane_stiffness = sc.gps_stiffness;
   energy_ = sc.energy;
+  energy_.added_mass_ratio = sc.added_mass_ratio;
   m.out_of_plane = sc.out_of_plane;
   std::uint64_t nt = 0;
   in.get(nt);
   if (nt != m.ties.size()) throw InputError(file.string() + ": checkpoint does not match this deck (ties)");
-  tie_force_.resize(nt);
-  tie_mass_.resize(nt);
-  for (std::size_t k = 0; k < nt; ++k) in.get(tie_force_[k]), in.get(tie_mass_[k]);
+  totals_.tie_force.resize(nt);
+  masses_.tie_mass.resize(nt);
+  for (std::size_t k = 0; k < nt; ++k) in.get(totals_.tie_force[k]), in.get(masses_.tie_mass[k]);
   const std::vector<char> nodes = in.bytes(static_cast<std::uint64_t>(mesh_.num_nodes()) * node_row * 8);
   for (int i = 0; i < m.num_nodes; ++i) {
     double r[node_row];

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Repartitioning from the current state (issue 6: partition weights so that costly cells balance).
+// Repartitioning from the current state: partition weights so that costly cells balance.
 //
 // Which cells are costly moves with the solidification front: a cell with solid or mushy material runs the
 // full constitutive update (Kozlowski III / Zhu, a bounded Newton solve, 120–250 ns in bench_material), a fully
@@ -30,8 +30,9 @@ std::vector<int> Simulation::cell_weights() const {
     const double liquidus = m.thermal_materials[b.thermal_material].liquidus;
     const int n = b.geometry.nodes;
     for (int c = 0; c < b.num_cells(); ++c) {
+      const std::int32_t* conn = b.nodes_of(c);
       bool liquid = true;
-      for (int a = 0; a < n; ++a) liquid = liquid && m.T[b.cells_to_nodes[static_cast<std::size_t>(c) * n + a]] >= liquidus;
+      for (int a = 0; a < n; ++a) liquid = liquid && m.T[conn[a]] >= liquidus;
       w[b.first_cell + c] = liquid ? liquid_weight : solid;
     }
   }

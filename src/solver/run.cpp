@@ -15,6 +15,7 @@
 #include "meniscus/core/error.hpp"
 #include "meniscus/io/line_probe.hpp"
 #include "meniscus/io/results_writer.hpp"
+#include "meniscus/solver/output_fields.hpp"
 #include "meniscus/solver/simulation.hpp"
 
 namespace meniscus {
@@ -42,66 +43,6 @@ std::vector<double> output_times(const OutputConfig& out, double end) {
           t.end());
   return t;
 }
-
-bool wants(const OutputConfig& out, std::string_view name) {
-  return std::find(out.fields.begin(), out.fields.end(), name) != out.fields.end();
-}
-
-/// The fields of one output, owned here so that the views stay valid while written. Each rank keeps its block
-/// of every field (Simulation::output_*_field) and writes it as its slab of results.h5. Probes sample whole
-/// fields on rank 0, so with probes every field is also gathered there (probe_nodes / probe_cells).
-struct OutputFields {
-  struct Field {
-    const char* name;
-    int components;
-    bool on_cells;
-    std::vector<double> block, whole;  ///< this rank's block; the whole field on rank 0 (probes only)
-  };
-  std::vector<Field> fields;
-  std::vector<FieldView> nodes, cells, probe_nodes, probe_cells;
-
-  void collect(const Simulation& sim, const OutputConfig& out, bool for_probes) {
-    const Model& m = sim.model();
-    fields.clear();
-    auto add = [&](const char* name, const std::vector<double>& local, int comps, bool on_cells) {
-      Field f{name, comps, on_cells, {}, {}};
-      f.block = on_cells ? sim.output_cell_field(local, comps) : sim.output_node_field(local, comps);
-      if (for_probes)
-        f.whole = on_cells ? sim.gather_cell_field(local, comps) : sim.gather_node_field(local, comps);
-      fields.push_back(std::move(f));
-    };
-    if (wants(out, "temperature")) add("temperature", m.T, 1, false);
-    if (wants(out, "displacement")) add("displacement", m.u, 3, false);
-    if (wants(out, "velocity")) add("velocity", m.v, 3, false);
-    if (wants(out, "stress")) add("stress", sim.cell_stress(), 6, true);
-    std::vector<double> e, l;
-    gather_point_outputs(m, e, l);
-    if (wants(out, "equivalent_plastic_strain")) add("equivalent_plastic_strain", e, 1, true);
-    if (wants(out, "active_law")) add("active_law", l, 1, true);
-    if (wants(out, "liquid_fraction")) add("liquid_fraction", sim.cell_liquid_fraction(), 1, true);
-    if (wants(out, "gap") || wants(out, "contact_pressure")) {
-      std::vector<double> g(m.num_nodes, 0.0), p(m.num_nodes, 0.0);
-      for (const MoldContact& c : sim.contacts())
-        for (std::size_t k = 0; k < c.nodes().size(); ++k) {
-          g[c.nodes()[k]] = c.gap()[k];
-          p[c.nodes()[k]] = c.pressure()[k];
-        }
-      if (wants(out, "gap")) add("gap", g, 1, false);
-      if (wants(out, "contact_pressure")) add("contact_pressure", p, 1, false);
-    }
-    if (wants(out, "mass_scaling")) {
-      std::vector<double> ms(m.num_cells, 1.0);
-      for (const Block& b : m.blocks)
-        for (int c = 0; c < b.num_cells(); ++c) ms[b.first_cell + c] = b.scaled_density[c] / b.density;
-      add("mass_scaling", ms, 1, true);
-    }
-    nodes.clear(), cells.clear(), probe_nodes.clear(), probe_cells.clear();
-    for (const Field& f : fields) {
-      (f.on_cells ? cells : nodes).push_back({f.name, f.components, f.block});
-      (f.on_cells ? probe_cells : probe_nodes).push_back({f.name, f.components, f.whole});
-    }
-  }
-};
 
 }  // namespace
 
@@ -152,7 +93,7 @@ RunSummary Simulation::run(const RunOptions& opt) {
   if (pc.rebalance_interval > 0.0 && comm_.size() > 1 && opt.output_dir.empty() && root)
     std::fprintf(stderr, "meniscus: warning: parallel.rebalance_interval needs an output directory; not rebalancing\n");
   double next_rebalance =
-      pc.rebalance_interval > 0.0 && can_rebalance ? (std::floor(time_ / pc.rebalance_interval) + 1.0) * pc.rebalance_interval : 1e300;
+      pc.rebalance_interval > 0.0 && can_rebalance ? (std::floor(time_ / pc.rebalance_interval) + 1.0) * pc.rebalance_interval : unlimited;
   const double end = opt.stop_time > 0.0 ? std::min(opt.stop_time, tc.end_time) : tc.end_time;
   const bool stopping_early = opt.stop_time > 0.0 && opt.stop_time < tc.end_time;
   // A stop time ends the run at the first step boundary past it (never by shortening a step), so that a
@@ -166,7 +107,7 @@ RunSummary Simulation::run(const RunOptions& opt) {
   if (!opt.output_dir.empty()) {
     // Each rank writes its block of rows of the global mesh and of every field (no gather to rank 0).
     plan_output();
-    const RowBlock n = output_node_block(), c = output_cell_block();
+    const RowBlock n = output_rows_.node_block(), c = output_rows_.cell_block();
     writer.emplace(opt.output_dir, mesh_, comm_,
                    OutputPartition{{n.first, n.count}, {c.first, c.count}, {}, /*mesh_is_global=*/true});
     if (!deck_.output.probes.empty()) probes.emplace(mesh_, deck_.output.probes);
@@ -205,7 +146,7 @@ RunSummary Simulation::run(const RunOptions& opt) {
   auto last_progress = wall0;
   const long steps0 = steps_;
   const double t0 = time_;
-  double next_checkpoint = tc.checkpoint_every > 0.0 ? (std::floor(time_ / tc.checkpoint_every) + 1.0) * tc.checkpoint_every : 1e300;
+  double next_checkpoint = tc.checkpoint_every > 0.0 ? (std::floor(time_ / tc.checkpoint_every) + 1.0) * tc.checkpoint_every : unlimited;
   bool warned_ratio = false;
   auto fill = [&](double wall) {
     sum.steps = steps_;
@@ -275,7 +216,7 @@ RunSummary Simulation::run(const RunOptions& opt) {
           const double eta = time_ > t0 ? el * (end - time_) / (time_ - t0) : 0.0;
           const double se = energy_.strain + energy_.plastic_work;
           std::printf("  t %-10.5g s (%5.1f%%)  step %-9ld dt %.3e s [%s]  KE/SE %.2e  added mass %.3g  ETA %.0f s\n",
-                      time_, 100.0 * time_ / end, steps_, dt_prev_, dt_control_.c_str(),
+                      time_, 100.0 * time_ / end, steps_, dt_prev_, to_string(control_),
                       se > 0 ? energy_.kinetic / se : 0.0, energy_.added_mass_ratio, eta);
           std::fflush(stdout);
         }

@@ -2,22 +2,19 @@
 #include "meniscus/thermal/heat_conduction.hpp"
 
 #include <algorithm>
-#include <stdexcept>
-
-#include "meniscus/solver/boundary_cells.hpp"
 
 namespace meniscus {
 namespace {
 
 template <int N>
-void conduct_block(const Block& b, CellRange cells, const ThermalMaterial& mat, const double* T, double* Q,
-                   double* corner, const std::uint8_t* gathered, const std::uint8_t* gathered_cell) {
-  const std::int32_t* conn = b.cells_to_nodes.data() + static_cast<std::size_t>(cells.begin) * N;
+void conduct_block(const Block& b, CellRange cells, const ThermalMaterial& mat, const double* T,
+                   const NodalSink& heat) {
+  const NodalSink sink = heat;  // a local copy: its pointers stay in registers across the stores
   // Q_a = −k Σ_b G_ab T_b = k Σ_{b≠a} c_ab (T_b − T_a) with the pair conductances c_ab = −G_ab (element_geometry.hpp):
   // N(N−1)/2 stored numbers per cell instead of N², and each pair's flow enters its two nodes with opposite signs.
-  constexpr int npairs = N * (N - 1) / 2;
-  const double* C = b.geometry.conduction.data() + static_cast<std::size_t>(cells.begin) * npairs;
-  for (int c = cells.begin; c < cells.end; ++c, conn += N, C += npairs) {
+  for (int c = cells.begin; c < cells.end; ++c) {
+    const std::int32_t* conn = b.nodes_of(c);
+    const double* C = b.geometry.conduction_of(c);
     double Te[N], Tm = 0.0;
     for (int a = 0; a < N; ++a) {
       Te[a] = T[conn[a]];
@@ -33,8 +30,7 @@ void conduct_block(const Block& b, CellRange cells, const ThermalMaterial& mat, 
         q[bb] -= flow;
       }
     for (int a = 0; a < N; ++a) q[a] *= k;
-    deposit_cell<1>(N, conn, q, 1, Q, 1, gathered_cell && gathered_cell[c], gathered,
-                    corner + (static_cast<std::size_t>(b.first_cell) + c) * N);
+    sink.deposit<1>(b.first_cell + c, N, conn, q, 1);
   }
 }
 
@@ -55,29 +51,22 @@ void compute_surface_heat(Model& m, double t) {
   }
 }
 
-void add_conduction(Model& m, CellSubset subset) {
-  double* corner = m.corner.data();
-  const std::uint8_t* gathered = m.gathered_nodes.empty() ? nullptr : m.gathered_nodes.data();
-  const std::uint8_t* gathered_cells = m.gathered_cells.empty() ? nullptr : m.gathered_cells.data();
+void add_conduction(Model& m, const NodalSink& heat, CellSubset subset) {
   for (const Block& b : m.blocks) {
     const ThermalMaterial& mat = m.thermal_materials[b.thermal_material];
     const CellRange whole{0, b.num_cells()};
     for (const CellRange& cells : cells_of(b, subset, whole)) {
       if (b.geometry.nodes == 4)
-        conduct_block<4>(b, cells, mat, m.T.data(), m.heat.data(), corner, gathered,
-                         gathered_cells ? gathered_cells + b.first_cell : nullptr);
+        conduct_block<4>(b, cells, mat, m.T.data(), heat);
       else
-        conduct_block<8>(b, cells, mat, m.T.data(), m.heat.data(), corner, gathered,
-                         gathered_cells ? gathered_cells + b.first_cell : nullptr);
+        conduct_block<8>(b, cells, mat, m.T.data(), heat);
     }
   }
 }
 
 void compute_heat_flow(Model& m, double t) {
-  // A partitioned model gathers some nodes across ranks (Simulation::advance_temperatures does that).
-  if (!m.gathered_nodes.empty()) throw std::logic_error("compute_heat_flow: the model gathers nodes across ranks");
   compute_surface_heat(m, t);
-  add_conduction(m, CellSubset::all);
+  add_conduction(m, NodalSink::direct(m.heat.data(), 1), CellSubset::all);
 }
 
 double advance_enthalpy(Model& m, double dt, double t_new) {
@@ -125,7 +114,6 @@ template <int N>
 void stable_step_block(const Model& m, int bi, StableStep& s) {
   const Block& b = m.blocks[bi];
   const ThermalMaterial& mat = m.thermal_materials[b.thermal_material];
-  const std::int32_t* conn = b.cells_to_nodes.data();
   const double* stab = b.geometry.stab_thermal.data();
   const double* T = m.T.data();
   const bool k_constant = mat.conductivity.is_constant();
@@ -134,7 +122,8 @@ void stable_step_block(const Model& m, int bi, StableStep& s) {
   // cross-multiplication, so the block takes one division, not one per cell.
   double best_cp = 0.0, best_den = 0.0;  // J/(kg K), W/(m K) · 1/m²
   int best = -1;
-  for (int c = 0; c < b.geometry.cells; ++c, conn += N) {
+  for (int c = 0; c < b.geometry.cells; ++c) {
+    const std::int32_t* conn = b.nodes_of(c);
     double Tm = 0.0;
     for (int a = 0; a < N; ++a) Tm += T[conn[a]];
     Tm *= 1.0 / N;

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "meniscus/contact/mold_contact.hpp"
-#include "meniscus/solver/model.hpp"
+#include "meniscus/model/model.hpp"
 
 namespace meniscus::test {
 

@@ -8,7 +8,8 @@
 #include <cstdio>
 
 #include "meniscus/core/error.hpp"
-#include "meniscus/core/structured_mesh.hpp"
+#include "meniscus/mesh/structured_mesh.hpp"
+#include "meniscus/solver/build_model.hpp"
 #include "meniscus/solver/simulation.hpp"
 #include "support/test_decks.hpp"
 

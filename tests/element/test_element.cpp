@@ -7,10 +7,10 @@
 #include <cmath>
 #include <random>
 
-#include "meniscus/core/structured_mesh.hpp"
-#include "meniscus/element/shape.hpp"
+#include "meniscus/mesh/structured_mesh.hpp"
+#include "meniscus/mesh/reference_cell.hpp"
 #include "meniscus/mechanics/internal_force.hpp"
-#include "meniscus/solver/model.hpp"
+#include "meniscus/solver/build_model.hpp"
 #include "support/test_decks.hpp"
 
 using namespace meniscus;

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "meniscus/solver/load_case.hpp"
+#include "meniscus/solver/output_fields.hpp"
 #include "meniscus/solver/simulation.hpp"
 
 using namespace meniscus;
@@ -89,8 +90,8 @@ TEST(SteelSlab, LawsStressesAndBalancesInTheSolidifyingSlab) {
   // (1) the active law of every cell against its temperature (one reduced point at the cell-mean temperature)
   const Block& blk = m.blocks.at(0);
   const auto& mp = std::get<MaterialPoints<Steel>>(blk.material);
-  const std::vector<double> tc = sim.cell_temperature();
-  const std::vector<double> stress = sim.cell_stress();
+  const std::vector<double> tc = cell_temperature(sim.model());
+  const std::vector<double> stress = cell_stress(sim.model());
   int liquid = 0, kozlowski = 0;
   for (int e = 0; e < blk.num_cells(); ++e) {
     const double t = tc[blk.first_cell + e];

@@ -15,9 +15,10 @@
 #include <stdexcept>
 #include <vector>
 
-#include "meniscus/core/structured_mesh.hpp"
+#include "meniscus/mesh/structured_mesh.hpp"
 #include "meniscus/parallel/distribution.hpp"
 #include "meniscus/parallel/nodal_sum.hpp"
+#include "meniscus/model/model.hpp"
 #include "meniscus/solver/boundary_cells.hpp"
 
 namespace meniscus {

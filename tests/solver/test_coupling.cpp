@@ -5,7 +5,8 @@
 
 #include <cmath>
 
-#include "meniscus/core/structured_mesh.hpp"
+#include "meniscus/mesh/structured_mesh.hpp"
+#include "meniscus/solver/output_fields.hpp"
 #include "meniscus/solver/simulation.hpp"
 #include "support/test_decks.hpp"
 
@@ -61,7 +62,7 @@ Result run(const Deck& d) {
   const RunSummary sum = sim.run(RunOptions{.output_dir = {}, .restart_dir = {}, .progress = false});
   Result r;
   r.T = sim.model().T;
-  const std::vector<double> st = sim.cell_stress();
+  const std::vector<double> st = cell_stress(sim.model());
   for (std::size_t c = 0; c < st.size() / 6; ++c) {
     r.sy.push_back(st[c * 6 + 1]);
     r.peak = std::max(r.peak, std::abs(st[c * 6 + 1]));

@@ -13,7 +13,8 @@
 #include <filesystem>
 
 #include "meniscus/core/error.hpp"
-#include "meniscus/core/structured_mesh.hpp"
+#include "meniscus/mesh/structured_mesh.hpp"
+#include "meniscus/solver/output_fields.hpp"
 #include "meniscus/solver/simulation.hpp"
 #include "support/test_decks.hpp"
 
@@ -109,7 +110,7 @@ TEST(Mechanics, FreeBodyHeatedUniformlyExpandsWithoutStress) {
     run_to(sim, 0.2);
     const double strain = sm.expansion * 100.0, sigma_scale = sm.youngs_modulus * strain;
     double max_stress = 0.0;
-    for (double s : sim.cell_stress()) max_stress = std::max(max_stress, std::abs(s));
+    for (double s : cell_stress(sim.model())) max_stress = std::max(max_stress, std::abs(s));
     const Model& m = sim.model();
     double ux_end = 0.0;
     for (int i = 0; i < m.num_nodes; ++i)
@@ -150,7 +151,7 @@ TEST(Mechanics, SkewMirrorPlaneOnAFixedNodeActsAsThePinBothImply) {
   const auto pin = run({test::fixed("xmin", true, false), test::fixed("origin", false, true)});
   ASSERT_EQ(skew->model().skew_constraints.size(), 1u);
   EXPECT_EQ(skew->model().u, pin->model().u);
-  EXPECT_EQ(skew->cell_stress(), pin->cell_stress());
+  EXPECT_EQ(cell_stress(skew->model()), cell_stress(pin->model()));
   double ux_end = 0.0;
   for (int i = 0; i < skew->model().num_nodes; ++i)
     if (std::abs(skew->model().x[i * 3] - 0.08) < 1e-12) ux_end = skew->model().u[i * 3];
@@ -191,7 +192,7 @@ TEST(Mechanics, RestrainedBarHeatedFollowsThermalStressUntilYield) {
     run_to(sim, t);
     const double dT = 100.0 * t;
     const double expect = -std::min(sm.youngs_modulus * sm.expansion * dT, sm.yield_stress);
-    const std::vector<double> s = sim.cell_stress();
+    const std::vector<double> s = cell_stress(sim.model());
     for (int c = 0; c < 4; ++c) {
       EXPECT_NEAR(s[c * 6 + 0], expect, 5e-3 * std::abs(expect)) << "t = " << t << " cell " << c;
       EXPECT_NEAR(s[c * 6 + 1], 0.0, 5e-3 * std::abs(expect));
@@ -223,7 +224,7 @@ TEST(Mechanics, ScheduledTargetStepIsFollowedAndKeepsTheQuasiStaticAnswer) {
   // The ramp Δt(t) = a + b t over 0.2 s takes ∫ dt / Δt = ln(4) / b steps, then 0.3 s at 2e-4: 1848 + 1500.
   EXPECT_NEAR(steps, std::log(4.0) / 7.5e-4 + 1500, 3);
   const double expect = -sm.youngs_modulus * sm.expansion * 50.0;
-  for (int c = 0; c < 4; ++c) EXPECT_NEAR(sim.cell_stress()[c * 6], expect, 5e-3 * std::abs(expect)) << c;
+  for (int c = 0; c < 4; ++c) EXPECT_NEAR(cell_stress(sim.model())[c * 6], expect, 5e-3 * std::abs(expect)) << c;
   EXPECT_LT(sim.energy().max_ke_se_ratio, 0.05);
 }
 
@@ -255,7 +256,7 @@ std::vector<double> slice_stress(int dim, std::vector<double>& ez_out) {
   sim.initialize();
   run_to(sim, 2.0);
   ez_out.push_back(sim.model().out_of_plane.strain);
-  return sim.cell_stress();
+  return cell_stress(sim.model());
 }
 
 }  // namespace
@@ -309,7 +310,7 @@ TEST(Mechanics, RestartFromCheckpointIsBitForBit) {
   const Model &a = full.model(), &b = second.model();
   for (std::size_t i = 0; i < a.u.size(); ++i) ASSERT_EQ(a.u[i], b.u[i]) << "dof " << i;
   for (std::size_t i = 0; i < a.T.size(); ++i) ASSERT_EQ(a.T[i], b.T[i]) << "node " << i;
-  const std::vector<double> sa = full.cell_stress(), sb = second.cell_stress();
+  const std::vector<double> sa = cell_stress(full.model()), sb = cell_stress(second.model());
   for (std::size_t i = 0; i < sa.size(); ++i) ASSERT_EQ(sa[i], sb[i]);
 }
 

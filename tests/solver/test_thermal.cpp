@@ -10,7 +10,7 @@
 
 #include <cmath>
 
-#include "meniscus/core/structured_mesh.hpp"
+#include "meniscus/mesh/structured_mesh.hpp"
 #include "meniscus/solver/simulation.hpp"
 #include "support/test_decks.hpp"
 

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "meniscus/solver/load_case.hpp"
+#include "meniscus/solver/output_fields.hpp"
 #include "meniscus/solver/simulation.hpp"
 #include "meniscus/verification/weiner_boley.hpp"
 
@@ -55,7 +56,7 @@ Profile capture(const Simulation& sim, const Mesh& mesh) {
       xc.push_back(x / npc);
     }
   }
-  const std::vector<double> stress = sim.cell_stress();
+  const std::vector<double> stress = cell_stress(sim.model());
   std::vector<int> order(xc.size());
   std::iota(order.begin(), order.end(), 0);
   std::sort(order.begin(), order.end(), [&](int a, int b) { return xc[a] < xc[b]; });

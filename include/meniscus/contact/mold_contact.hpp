@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // Node-to-surface penalty contact of the strand's outer boundary with a rigid mold, Coulomb friction, and the
-// gap-dependent heat flow across the interface (issue 5; paper §4, eq. 28).
+// gap-dependent heat flow across the interface (Koric, Hibbeler & Thomas 2009, §4, eq. 28).
 //
 // Normal (one-sided penalty): f_a = k_a max(0, −g_a) n_a, with the penalty stiffness chosen from the adjacent cell
 //   k_a = s_pen Σ_f (λ+2μ)_c A_{a,f} / h_c,   h_c = V_c / A_f  (the cell's depth behind facet f)
@@ -23,9 +23,9 @@
 
 #include "meniscus/contact/gap_conductance.hpp"
 #include "meniscus/contact/mold_surface.hpp"
-#include "meniscus/input/deck.hpp"
+#include "meniscus/contact/contact_config.hpp"
 #include "meniscus/mesh/mesh.hpp"
-#include "meniscus/solver/model.hpp"
+#include "meniscus/model/model.hpp"
 
 namespace meniscus {
 
@@ -119,7 +119,7 @@ class MoldContact {
 };
 
 /// One MoldContact per [[contact]] of the deck.
-std::vector<MoldContact> make_mold_contacts(const Deck& deck, const Mesh& mesh, const Model& model,
-                                            const CornerSum& sum = {});
+std::vector<MoldContact> make_mold_contacts(const std::vector<ContactConfig>& contacts, const Mesh& mesh,
+                                            const Model& model, const CornerSum& sum = {});
 
 }  // namespace meniscus

@@ -35,27 +35,6 @@ CornerGather make_corner_gather(std::span<const std::int32_t> corner_nodes, int 
 void add_corners(const CornerGather& gather, const double* corner, int comps, double* nodal, int stride,
                  std::span<const std::int32_t> nodes = {});
 
-/// A cell's values at its n nodes (C each, values[a*vstride + c]) added straight into nodal[node*stride + c] in
-/// corner order; except, for a cell that touches a gathered node (`cell_gathered`), at the nodes flagged in
-/// `gathered`, where they are written at the cell's corner slots instead (cell_corners[a*C + c]) for the
-/// gather. The one place the kernels (forces, heat) choose between the two.
-template <int C>
-inline void deposit_cell(int n, const std::int32_t* conn, const double* values, int vstride, double* nodal,
-                         int stride, bool cell_gathered, const std::uint8_t* gathered, double* cell_corners) {
-  if (!cell_gathered) {  // the common case, tested once per cell
-    for (int a = 0; a < n; ++a)
-      for (int c = 0; c < C; ++c) nodal[static_cast<std::size_t>(conn[a]) * stride + c] += values[a * vstride + c];
-    return;
-  }
-  for (int a = 0; a < n; ++a) {
-    const double* v = values + a * vstride;
-    if (gathered[conn[a]])
-      for (int c = 0; c < C; ++c) cell_corners[a * C + c] = v[c];
-    else
-      for (int c = 0; c < C; ++c) nodal[static_cast<std::size_t>(conn[a]) * stride + c] += v[c];
-  }
-}
-
 /// Sums corner values (`comps` per slot) into nodal totals on top of the nodal array's own terms: add_corners on
 /// one rank, NodalSum::sum when partitioned. Set-up code (capacities, contact areas) takes one of these.
 using CornerSum = std::function<void(const double* corner, int comps, double* nodal, int stride)>;

@@ -15,7 +15,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "meniscus/input/deck.hpp"
+#include "meniscus/element/element_options.hpp"
 #include "meniscus/mesh/mesh.hpp"
 
 namespace meniscus {
@@ -37,7 +37,29 @@ struct ElementGeometry {
                                       ///< (0,1), (0,2), …, (n−2,n−1) [cell*n(n−1)/2 + pair]
   std::vector<double> stab_vol, stab_dev, stab_hourglass, stab_thermal;  ///< per cell, see above
   std::vector<double> length;         ///< characteristic length (bulk viscosity), m
+
+  /// Index of point q of cell c in the per-point arrays (point_weight, material-point states).
+  std::size_t point(int c, int q) const { return static_cast<std::size_t>(c) * points + q; }
+  /// ∂N_a/∂x_d at point q of cell c, [a*dim + d].
+  const double* gradient_of(int c, int q) const { return gradient.data() + point(c, q) * nodes * dim; }
+  /// ∫ N_a dV of the nodes of cell c.
+  const double* lumped_weights_of(int c) const { return lumped_weight.data() + static_cast<std::size_t>(c) * nodes; }
+  /// γ_{k,a} of hourglass mode k of cell c.
+  const double* hourglass_of(int c, int k) const {
+    return hourglass.data() + (static_cast<std::size_t>(c) * hourglass_modes + k) * nodes;
+  }
+  /// The pair conductances of cell c.
+  const double* conduction_of(int c) const {
+    return conduction.data() + static_cast<std::size_t>(c) * (nodes * (nodes - 1) / 2);
+  }
 };
+
+/// Irons' bound ω²ρ of cell c (Pa/m²) for the tangent moduli λ, μ and the hourglass coefficient κ: the cell's
+/// highest frequency is ω² ≤ this / ρ. The stable step and the mass scaling both take it from here, so that a
+/// mass-scaled cell reaches exactly the target step.
+inline double irons_bound(const ElementGeometry& g, int c, double lambda, double mu, double hourglass) {
+  return lambda * g.stab_vol[c] + mu * g.stab_dev[c] + hourglass * (lambda + 2.0 * mu) * g.stab_hourglass[c];
+}
 
 /// Builds the geometry of `cells_to_nodes` (one block). Throws InputError naming the cell (its gmsh tag from
 /// `source_ids`) when a Jacobian is not positive at a Gauss point.

@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "meniscus/input/deck.hpp"
+#include "meniscus/io/output_config.hpp"
 #include "meniscus/io/field_view.hpp"
 #include "meniscus/mesh/mesh.hpp"
 

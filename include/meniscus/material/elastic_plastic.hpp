@@ -10,7 +10,7 @@
 #include <algorithm>
 
 #include "meniscus/core/table.hpp"
-#include "meniscus/input/deck.hpp"
+#include "meniscus/material/material_config.hpp"
 #include "meniscus/material/elastic_trial.hpp"
 #include "meniscus/material/material_point.hpp"
 
@@ -69,5 +69,7 @@ inline PointResponse ElasticPlastic::update(const Params& p, const State& old, c
   r.dissipation = yield * dlambda;  // σ:Δε_p = ratio s*:flow s* = σ_Y Δλ
   return r;
 }
+
+static_assert(MaterialLaw<ElasticPlastic>);
 
 }  // namespace meniscus

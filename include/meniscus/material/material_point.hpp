@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
-// The material-point contract every constitutive model follows.
+// The material-point contract every constitutive model follows (the concept MaterialLaw below).
 //
 // A model is a struct with nested `Params` (read once per block) and `State` (trivially copyable history,
-// double-buffered by the solver) and static, pure functions:
+// double-buffered by the solver and copied as bytes into checkpoints) and static, pure functions:
 //
 //   static Params        make_params(const MaterialConfig&);
 //   static PointResponse update(const Params&, const State& old, const PointInput&, State& next);
@@ -16,9 +16,12 @@
 // allocated and nothing is hidden: the same call at a material point (tests, `meniscus material-point`) and in
 // an element gives the same answer.
 #pragma once
+#include <concepts>
 #include <cstdint>
+#include <type_traits>
 
 #include "meniscus/core/voigt.hpp"
+#include "meniscus/material/material_config.hpp"
 
 namespace meniscus {
 
@@ -39,5 +42,18 @@ struct PointResponse {
 
 /// Which constitutive law acted at a point in its last update (HDF5 field `active_law`).
 enum class ActiveLaw : std::int32_t { elastic = 0, liquid = 1, kozlowski = 2, delta_ferrite = 3, plastic = 4 };
+
+/// The contract as a concept: the solver instantiates its element loops only for models that meet it.
+template <class M>
+concept MaterialLaw =
+    std::is_trivially_copyable_v<typename M::State> &&
+    requires(const typename M::Params& p, const typename M::State& old, typename M::State& next,
+             const PointInput& in, const MaterialConfig& config, const Voigt6& strain, double temperature) {
+      { M::make_params(config) } -> std::same_as<typename M::Params>;
+      { M::update(p, old, in, next) } -> std::same_as<PointResponse>;
+      { M::make_stress_free(p, strain, temperature, next) } -> std::same_as<void>;
+      { M::equivalent_plastic_strain(old) } -> std::convertible_to<double>;
+      { M::active_law(old) } -> std::convertible_to<int>;
+    };
 
 }  // namespace meniscus

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "meniscus/core/table.hpp"
-#include "meniscus/input/deck.hpp"
+#include "meniscus/material/material_config.hpp"
 #include "meniscus/material/material_point.hpp"
 #include "meniscus/material/steel.hpp"
 

@@ -12,7 +12,7 @@
 // The signed equivalent quantities make tension and compression symmetric and let load reversal flow backwards.
 #pragma once
 #include "meniscus/core/table.hpp"
-#include "meniscus/input/deck.hpp"
+#include "meniscus/material/material_config.hpp"
 #include "meniscus/material/material_point.hpp"
 #include "meniscus/material/uniform_columns.hpp"
 
@@ -66,5 +66,7 @@ struct Steel {
     return ferrite_share > p.ferrite_switch ? ActiveLaw::delta_ferrite : ActiveLaw::kozlowski;
   }
 };
+
+static_assert(MaterialLaw<Steel>);
 
 }  // namespace meniscus

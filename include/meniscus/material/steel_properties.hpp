@@ -13,7 +13,7 @@
 #pragma once
 #include <string_view>
 
-#include "meniscus/input/deck.hpp"
+#include "meniscus/material/material_config.hpp"
 #include "meniscus/material/phase_fractions.hpp"
 
 namespace meniscus {

@@ -13,7 +13,9 @@
 
 #include "meniscus/core/exact_sum.hpp"
 #include "meniscus/material/material_point.hpp"
-#include "meniscus/thermal/heat_conduction.hpp"
+#include "meniscus/model/model.hpp"
+#include "meniscus/model/nodal_sink.hpp"
+#include "meniscus/model/stable_step.hpp"
 
 namespace meniscus {
 
@@ -34,13 +36,13 @@ struct MechanicsSums {
   PointInput failed_input;
 };
 
-/// Updates every block's cells of `subset` at the current u, T (t_{n+1}) and adds −f_int into model.f (which
-/// the caller zeroes) in cell order, except at the nodes flagged in model.gathered_nodes, where it writes the
-/// cell's −f_int at the corner into model.corner (model.dim components; zero for skipped liquid cells) for the
-/// caller to sum (NodalSum). The boundary and interior passes together do what one `all` pass does, `sums`
-/// running on across them.
-void compute_internal_forces(Model& model, double dt, double bulk_viscosity, MechanicsSums& sums,
-                             CellSubset subset = CellSubset::all);
+/// Updates every block's cells of `subset` at the current u, T (t_{n+1}) and deposits each cell's −f_int at its
+/// nodes (model.dim components) through `forces`, in cell order. The boundary and interior passes together do
+/// what one `all` pass does, `sums` running on across them.
+void compute_internal_forces(Model& model, const NodalSink& forces, double dt, double bulk_viscosity,
+                             MechanicsSums& sums, CellSubset subset = CellSubset::all);
+/// The same for every cell, added straight into model.f (one rank; the caller zeroes model.f).
+void compute_internal_forces(Model& model, double dt, double bulk_viscosity, MechanicsSums& sums);
 
 /// Sets every material point stress-free at the current displacement and temperature (used at t = 0).
 void make_all_stress_free(Model& model);

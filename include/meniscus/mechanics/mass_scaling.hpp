@@ -7,15 +7,16 @@
 // stable step drops below the target in between (cooling steel stiffens). The thermal capacity is never scaled.
 #pragma once
 
-#include "meniscus/solver/model.hpp"
+#include "meniscus/model/model.hpp"
+#include "meniscus/model/nodal_sink.hpp"
 
 namespace meniscus {
 
-/// Sets every cell's scaled density and adds each cell's lumped masses ρ_s ∫N_a dV into model.mass in cell
-/// order (at the nodes flagged in model.gathered_nodes: at its corners in model.corner, for the NodalSum). The
-/// caller first keeps the old masses (model.mass_previous), zeroes model.mass and adds the nodes' own terms
-/// (penalty masses), so that each node's sum has the fixed order of core/corner_sum.hpp.
-void compute_scaled_masses(Model& model, double target_dt, double safety_factor, double bulk_viscosity);
+/// Sets every cell's scaled density and deposits each cell's lumped masses ρ_s ∫N_a dV through `masses` (into
+/// model.mass) in cell order. The caller first keeps the old masses (model.mass_previous), zeroes model.mass and
+/// adds the nodes' own terms (penalty masses), so that each node's sum has the fixed order of core/corner_sum.hpp.
+void compute_scaled_masses(Model& model, const NodalSink& masses, double target_dt, double safety_factor,
+                           double bulk_viscosity);
 
 /// Added mass arrives at rest: v ← v m_old/m_new node by node (ties are restored by the caller, which can sum
 /// their masses over every rank: a tie keeps its total momentum, v = V Σm_old/Σm_new). Keeping v

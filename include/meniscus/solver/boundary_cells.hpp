@@ -17,7 +17,6 @@
 
 #include "meniscus/mesh/mesh.hpp"
 #include "meniscus/parallel/distribution.hpp"
-#include "meniscus/solver/model.hpp"
 
 namespace meniscus {
 
@@ -25,11 +24,5 @@ namespace meniscus {
 /// dist.shared_nodes come first, both groups keeping their order; dist.cell_global, the facet sets'
 /// cells and the blocks' gmsh tags follow. Returns `local` unchanged on a rank that shares no node.
 Mesh order_boundary_cells_first(Mesh local, Distribution& dist);
-
-/// Sets every block's boundary_cells and interior_cells from the local nodes another rank shares (increasing).
-void split_boundary_cells(Model& model, std::span<const std::int32_t> shared_nodes);
-
-/// The runs of `block`'s cells in `subset`; `all` is the one run `whole` (= {0, cells}, kept by the caller).
-std::span<const CellRange> cells_of(const Block& block, CellSubset subset, const CellRange& whole);
 
 }  // namespace meniscus

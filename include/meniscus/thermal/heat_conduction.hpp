@@ -10,29 +10,23 @@
 // the sensible heat of eq. 19: Δt ≤ 2 ρ c_p / (k λ_max(G_e)/w_min), i.e. ρ c_p h²/(2k) for a square (eq. 18).
 #pragma once
 
-#include "meniscus/solver/model.hpp"
+#include "meniscus/model/model.hpp"
+#include "meniscus/model/nodal_sink.hpp"
+#include "meniscus/model/stable_step.hpp"
 
 namespace meniscus {
 
-struct StableStep {
-  double dt = 1e300;  ///< s
-  int block = -1;
-  int cell = -1;  ///< local cell index in the block
-};
-
 /// Fills model.heat with the conduction and surface heat flows at the current temperatures, time `t`, on one
-/// rank (a model that gathers nodes across ranks is refused): compute_surface_heat, then add_conduction of
-/// every cell.
+/// rank: compute_surface_heat, then add_conduction of every cell straight into model.heat.
 void compute_heat_flow(Model& model, double t);
 
 /// Sets model.heat to the surface flows (flux, convection) at time `t` at the surface nodes this rank owns,
 /// zero at the other nodes.
 void compute_surface_heat(Model& model, double t);
 
-/// Adds the conduction flows of every block's cells in `subset` into model.heat in cell order, except at the
-/// nodes flagged in model.gathered_nodes, where it writes them at the cells' corners into model.corner for the
-/// caller to sum.
-void add_conduction(Model& model, CellSubset subset = CellSubset::all);
+/// Deposits the conduction flows of every block's cells in `subset` through `heat` (into model.heat) in cell
+/// order.
+void add_conduction(Model& model, const NodalSink& heat, CellSubset subset = CellSubset::all);
 
 /// H += Δt Q/C, T = T(H), then prescribed temperatures at t_new. Returns the heat that entered through the
 /// boundary in this step, J (surface flows plus the reactions of prescribed temperatures).

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "meniscus/core/structured_mesh.hpp"
+#include "meniscus/mesh/structured_mesh.hpp"
 
 #include <algorithm>
 #include <string>

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
-// Everything the explicit step works on: nodal fields, blocks of cells with their precomputed geometry and
-// material-point history, boundary conditions resolved to node/DOF lists. Built once by build_model() from a
-// validated Deck and a Mesh; nothing in it is resized during the time loop.
+// Everything a time integrator works on: nodal fields, blocks of cells with their precomputed geometry and
+// material-point history, boundary conditions resolved to node/DOF lists. Built once by build_model()
+// (solver/build_model.hpp) from a validated Deck and a Mesh; nothing in it is resized during the time loop.
+// The kernels (thermal/, mechanics/, contact/) read and write it; the integrators (solver/) own it.
 #pragma once
 #include <array>
 #include <cstdint>
@@ -12,10 +13,12 @@
 #include "meniscus/core/corner_sum.hpp"
 #include "meniscus/core/table.hpp"
 #include "meniscus/element/element_geometry.hpp"
-#include "meniscus/input/deck.hpp"
+#include "meniscus/element/element_options.hpp"
 #include "meniscus/material/elastic_plastic.hpp"
+#include "meniscus/material/material_point.hpp"
 #include "meniscus/material/steel.hpp"
-#include "meniscus/mesh/mesh.hpp"
+#include "meniscus/model/cell_subset.hpp"
+#include "meniscus/model/model_config.hpp"
 
 namespace meniscus {
 
@@ -39,22 +42,13 @@ struct ThermalMaterial {
 };
 
 /// Material-point history of one block for model M, double-buffered (old → new, swapped once per step).
-template <class M>
+template <MaterialLaw M>
 struct MaterialPoints {
   using model_type = M;
   typename M::Params params;
-  std::vector<typename M::State> old_state, new_state;  ///< [cell * points + q]
+  std::vector<typename M::State> old_state, new_state;  ///< [cell * points + q] (ElementGeometry::point)
 };
 using BlockMaterial = std::variant<MaterialPoints<ElasticPlastic>, MaterialPoints<Steel>>;
-
-/// Consecutive cells [begin, end) of a block.
-struct CellRange {
-  int begin = 0, end = 0;
-};
-
-/// Which cells of every block a kernel pass covers. Boundary cells touch a node that another rank shares; they
-/// are computed first so the exchange of those nodes' terms can run while the interior cells are computed.
-enum class CellSubset { all, boundary, interior };
 
 struct Block {
   std::string name;
@@ -83,6 +77,10 @@ struct Block {
   std::vector<CellRange> interior_cells;  ///< runs of the other cells
 
   int num_cells() const { return geometry.cells; }
+  /// The nodes of local cell c (geometry.nodes of them).
+  const std::int32_t* nodes_of(int c) const { return cells_to_nodes.data() + static_cast<std::size_t>(c) * geometry.nodes; }
+  double* stress_of(int c) { return stress.data() + static_cast<std::size_t>(c) * 6; }
+  const double* stress_of(int c) const { return stress.data() + static_cast<std::size_t>(c) * 6; }
 };
 
 struct FixedTemperature {
@@ -108,10 +106,15 @@ struct KinematicBc {
   Table1D value;
 };
 
-/// Equal-displacement tie: every node of the set moves with one value of `component`.
+/// Equal-displacement tie: every node of the set moves with one value of `component`. A tie that contains a node
+/// under a kinematic boundary condition of that component follows the condition instead (decided on the whole
+/// mesh, so that every rank agrees).
 struct Tie {
   std::vector<std::int32_t> nodes;
   int component = 0;
+  bool constrained = false;  ///< follows `kind` with `value` (fixed, velocity or displacement)
+  MechanicalBcKind kind = MechanicalBcKind::fixed;
+  Table1D value;
 };
 
 /// A node on one or more mirror planes of any orientation: its velocity (hence displacement) has no component
@@ -174,35 +177,26 @@ struct Model {
   std::vector<PressureLoad> pressures;
   OutOfPlane out_of_plane;
 
-  // Nodal sums (core/corner_sum.hpp). At the nodes flagged in gathered_nodes the force, heat and mass kernels
-  // write their values per cell corner into `corner`, [(cell * nodes_per_cell + a) * components + c] in the
-  // model's cell numbering, and the caller gathers the totals in global cell order (NodalSum); at the other
-  // nodes they add straight into model.f, model.heat and model.mass in cell order (deposit_cell). That is the same sequence of additions wherever a
-  // node's cells are all local and computed in global order: everywhere on one rank (no flags), and when
-  // partitioned everywhere but at the shared nodes and the nodes of the cells around them (NodalSum's
-  // interface), which are flagged. The set-up sums (capacities, areas, penalty stiffnesses, and the forces of
-  // Simulation::initialize) use the corners at every node.
-  std::vector<std::uint8_t> gathered_nodes;  ///< per node, 1: summed from `corner`; empty: none
-  std::vector<std::uint8_t> gathered_cells;  ///< per cell, 1 where some node is gathered (set_gathered_nodes)
-  std::vector<double> corner;  ///< scratch of one assembly: cells × nodes_per_cell × up to 3 components
+  /// For each node its cell corners in cell order: the one-rank nodal sum of set-up terms (CornerSum); a
+  /// partitioned run sums across ranks instead (parallel/nodal_sum.hpp).
   CornerGather node_corners;
   int nodes_per_cell() const { return dim == 2 ? 4 : 8; }
 };
 
-/// Builds the model. The deck must already be validated against the mesh. Its nodal sums (capacities, masses,
-/// boundary areas) are this mesh's; a partitioned run redoes them across ranks with lump_cell_masses and
-/// lump_boundary_terms.
-Model build_model(const Deck& deck, const Mesh& mesh);
+/// Three components of node i of a nodal vector (u, v, a, f: [node*3 + d]).
+inline double* node3(std::vector<double>& field, std::int32_t i) { return field.data() + static_cast<std::size_t>(i) * 3; }
+inline const double* node3(const std::vector<double>& field, std::int32_t i) {
+  return field.data() + static_cast<std::size_t>(i) * 3;
+}
+
+/// The nodal sum of set-up terms on one rank: model.node_corners in cell order.
+CornerSum local_corner_sum(const Model& model);
 
 /// Lumped capacity and physical mass Σ_e ρ ∫ N_a dV (also resets mass and mass_previous to them).
 void lump_cell_masses(Model& model, const CornerSum& sum);
 /// The surface-heat and pressure areas of the nodes this rank owns (Model::node_owned), summed over every
 /// facet of their sets.
 void lump_boundary_terms(Model& model, const CornerSum& sum);
-
-/// Sets model.gathered_nodes to `flags` (empty: none) and model.gathered_cells to match, so that the kernels
-/// take their plain scatter for every cell away from the flagged nodes.
-void set_gathered_nodes(Model& model, std::vector<std::uint8_t> flags);
 
 /// The node of every corner slot (cell * nodes_per_cell + a), −1 where no block has the cell.
 std::vector<std::int32_t> model_corner_nodes(const Model& model);

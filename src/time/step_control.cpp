@@ -1,0 +1,69 @@
+// SPDX-License-Identifier: MIT
+#include "meniscus/time/step_control.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace meniscus {
+
+const char* to_string(StepControl control) {
+  switch (control) {
+    case StepControl::fixed: return "fixed";
+    case StepControl::target: return "target";
+    case StepControl::mechanical_limit: return "mechanical limit";
+    case StepControl::thermal_limit: return "thermal limit";
+    case StepControl::landing: return "output time";
+  }
+  return "?";
+}
+
+StepChoice choose_step(const TimeControl& tc, double time, double dt_prev, const StepLimits& limits, double dt_max) {
+  const double f = tc.safety_factor;
+  StepChoice c;
+  c.from_initial_limit = !std::isfinite(limits.mechanical);
+  const double limit = c.from_initial_limit ? limits.initial_mechanical : limits.mechanical;
+  double dt_mech = f * limit;
+  double dt;
+  if (tc.fixed_dt > 0.0) {
+    if (tc.fixed_dt > dt_mech) {
+      c.refusal = StepRefusal::above_mechanical_limit;
+      c.refused_limit = dt_mech;
+      return c;
+    }
+    dt = tc.fixed_dt;
+    c.control = StepControl::fixed;
+  } else if (tc.mass_scaling()) {
+    const double target = tc.target_dt(time);
+    if (target > dt_mech) {
+      // Stiffness rose since the last scaling (cooling): rescale now rather than let the step shrink. The limit
+      // scales with √ρ, which the new densities restore for every cell.
+      c.rescale_masses = true;
+      dt_mech = target;
+    }
+    dt = std::min(target, dt_mech);
+    c.control = StepControl::target;
+  } else {
+    dt = dt_mech;
+    if (dt_prev > 0.0) dt = std::min(dt, 1.1 * dt_prev);
+    c.control = StepControl::mechanical_limit;
+  }
+  const double dt_th = f * limits.thermal;
+  if (!tc.thermal_subcycling && dt > dt_th) {
+    if (tc.fixed_dt > 0.0) {
+      c.refusal = StepRefusal::above_thermal_limit;
+      c.refused_limit = dt_th;
+      return c;
+    }
+    dt = dt_th;
+    c.control = StepControl::thermal_limit;
+  }
+  c.nominal = dt;
+  if (dt > dt_max) {
+    dt = dt_max;
+    c.control = StepControl::landing;
+  }
+  c.dt = dt;
+  return c;
+}
+
+}  // namespace meniscus
