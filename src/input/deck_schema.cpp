@@ -47,7 +47,7 @@ constexpr KeyDescriptor schema[] = {
    "constant outside); a plain number is a constant."},
   {"material.*.model", K::choice, N::optional, "\"elastic_plastic\"", "", any, "elastic_plastic|steel",
    "`elastic_plastic`: every property from the deck, rate-independent J2 with `yield_stress`. `steel`: the "
-   "plain-carbon steel models; every property not given is generated from the steel specification."},
+   "plain-carbon steel models; every property not given is generated (docs/materials.md)."},
   {"material.*.density", K::real, N::conditional, "", "kg/m³", positive, "",
    "Constant density (mass is conserved in the Lagrangian frame). Required for elastic_plastic."},
   {"material.*.conductivity", K::temperature_table, N::conditional, "", "W/(m K)", positive, "",
@@ -82,7 +82,7 @@ constexpr KeyDescriptor schema[] = {
   {"material.*.yield_stress", K::temperature_table, N::conditional, "", "Pa", positive, "",
    "Yield stress of the elastic-perfectly-plastic model. Required for elastic_plastic, refused for steel."},
   {"material.*.grade", K::string, N::optional, "", "", any, "",
-   "steel: a preset of the steel specification (e.g. `paper_0.27C`) applied before the other keys."},
+   "steel: a grade preset (e.g. `paper_0.27C`, docs/materials.md) applied before the other keys."},
   {"material.*.carbon", K::real, N::optional, "0.27", "wt%", Range{0.0, 2.0, true, false}, "",
    "steel: carbon content."},
   {"material.*.liquid_yield_stress", K::real, N::optional, "0.01e6", "Pa", positive, "",
@@ -90,7 +90,7 @@ constexpr KeyDescriptor schema[] = {
   {"material.*.ferrite_switch", K::real, N::optional, "0.1", "", unit_interval, "",
    "steel: the δ-ferrite law acts where the (δ+α) share of the solid exceeds this."},
   {"material.*.ferrite_fraction", K::temperature_table, N::optional, "", "", unit_interval, "",
-   "steel: (δ+α) share of the solid. Default: from the steel specification."},
+   "steel: (δ+α) share of the solid. Default: from the phase model (docs/materials.md)."},
 
   // ------------------------------------------------------------------ blocks
   {"block", K::section_array, N::required, "", "", any, "",

@@ -80,6 +80,29 @@ void require_planar(const Mesh& mesh, const MechanicalBc& bc, const SourceRef& w
                             mesh.node_source_ids.empty() ? hi_node : mesh.node_source_ids[hi_node], hi - lo));
 }
 
+/// A tie sets one acceleration for all its nodes after the mirror planes are projected out (mechanics/
+/// nodal_update.hpp), which would undo a plane that is not a coordinate plane at a node that has both.
+void refuse_ties_on_skew_planes(const Deck& deck, const Mesh& mesh) {
+  for (const MechanicalBc& tie : deck.mechanical_bcs) {
+    if (tie.kind != MechanicalBcKind::tie) continue;
+    const NodeSet* tn = mesh.find_node_set(tie.group);
+    for (const MechanicalBc& sym : deck.mechanical_bcs) {
+      if (sym.kind != MechanicalBcKind::symmetry) continue;
+      bool coordinate_plane = false;
+      for (int d = 0; d < 3; ++d) coordinate_plane = coordinate_plane || std::abs(sym.normal[d]) == 1.0;
+      if (coordinate_plane) continue;
+      const NodeSet* sn = mesh.find_node_set(sym.group);
+      for (int node : tn->nodes)
+        if (std::binary_search(sn->nodes.begin(), sn->nodes.end(), node))
+          fail(tie.where, fmt::format("the tie on '{}' holds node {}, which also lies on the skew symmetry plane "
+                                      "'{}' ({}); a tie cannot keep a plane that is not a coordinate plane: fix "
+                                      "that node, or tie another group",
+                                      tie.group, mesh.node_source_ids.empty() ? node : mesh.node_source_ids[node],
+                                      sym.group, sym.normal_where.str()));
+    }
+  }
+}
+
 /// The same place, another key of the same table: `block[0].group` → `block[0].plane`.
 SourceRef sibling(SourceRef where, std::string_view key) {
   const auto dot = where.key.rfind('.');
@@ -120,6 +143,7 @@ void validate_deck_against_mesh(const Deck& deck, const Mesh& mesh) {
     if (bc.components[2] && mesh.dim() == 2)
       fail(sibling(bc.where, "components"), "component z on a 2D mesh (only x and y exist)");
   }
+  refuse_ties_on_skew_planes(deck, mesh);
   for (const auto& c : deck.contacts) require_facets(mesh, c.where, c.group, "a mold contact");
 }
 

@@ -12,8 +12,9 @@
 namespace meniscus {
 namespace {
 
-TEST(GapConductance, RadiationMatchesTheSpecificationExample) {
-  // steel-properties.md §6.1: T_s = 1100 °C, T_m = 200 °C, ε = 0.8 / 0.5 give 98 W/m² K.
+TEST(GapConductance, RadiationMatchesAHandCalculation) {
+  // σ (T_s² + T_m²)(T_s + T_m)/(1/ε_s + 1/ε_m − 1) with T_s = 1373.15 K, T_m = 473.15 K, ε = 0.8 / 0.5:
+  // 5.670e-8 × 2.109e6 × 1846.3 / 2.25 = 98.1 W/m² K.
   EXPECT_NEAR(radiation_coefficient(1100.0, 200.0, 0.8, 0.5), 98.0, 1.0);
 }
 

@@ -57,3 +57,18 @@ TEST(DeckWithMesh, GroupErrorsAgainstTheRealMesh) {
     }
   }
 }
+
+TEST(DeckWithMesh, ATieOnASkewSymmetryPlaneIsRefused) {
+  const fs::path file = deck_path("mesh_bad/tie_on_skew_plane.toml");
+  const Deck d = parse_deck(file);
+  const Mesh m = mesh_of(d);
+  try {
+    validate_deck_against_mesh(d, m);
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    EXPECT_EQ(msg.substr(0, file.string().size()), file.string());
+    EXPECT_EQ(msg.substr(file.string().size(), expected_fragment(file).size()), expected_fragment(file)) << msg;
+    EXPECT_NE(msg.find("skew symmetry plane 'sym_2'"), std::string::npos) << msg;
+  }
+}

@@ -2,8 +2,8 @@
 // Bounded Newton–Raphson for one monotone scalar equation f(x) = 0 whose root is known to lie in [lo, hi].
 //
 // Koric & Thomas 2006 (IJNME 66:1955) integrate the creep laws by "implicit integration followed by a bounded
-// Newton–Raphson iteration"; the algorithm is that of the specification (steel-properties.md §3.3, steps 4–6),
-// which is the safeguarded Newton of Numerical Recipes' `rtsafe`:
+// Newton–Raphson iteration" (after Lush, Weber & Anand 1989, Int. J. Plasticity 5:521); ours is the safeguarded
+// Newton of Numerical Recipes' `rtsafe` (Press et al. 2007, §9.4), docs/materials.md "Local integration":
 //   - every evaluation shrinks the bracket: the end whose residual has the sign of f(x) moves to x;
 //   - a Newton step x − f/f′ is taken only when it is finite, falls strictly inside the bracket and the residual
 //     has at least halved the last step's progress; otherwise the bracket is bisected.

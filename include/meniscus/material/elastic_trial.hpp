@@ -2,7 +2,7 @@
 // Isotropic elasticity in total form and the elastic predictor shared by the inelastic models.
 //
 //   μ = E/(2(1+ν)),  K = E/(3(1−2ν))
-//   ε_el* = ε_{n+1} − ε_th(T_{n+1}) I − ε_ie,n,   σ* = K tr(ε_el*) I + 2μ dev(ε_el*)        (steel-properties.md §3.1)
+//   ε_el* = ε_{n+1} − ε_th(T_{n+1}) I − ε_ie,n,   σ* = K tr(ε_el*) I + 2μ dev(ε_el*)        (Koric & Thomas 2006)
 // Stress comes from the stored inelastic strain, not from an increment, so a change of E(T) alone never creates
 // a spurious stress (CON2D writes σ = D(T)(ε − ε_th − ε_ie)).
 #pragma once
@@ -37,8 +37,8 @@ inline TrialStress trial_stress(const ElasticModuli& g, const Voigt6& strain, do
   // s* = 2μ dev(ε − ε_ie): the deviator, its norm and the sign of its determinant do not involve ε_th or the
   // moduli (2μ > 0 scales det by (2μ)³), so they are formed from the strains alone and do not wait for the
   // table lookup of E and ε_th; only the scaling by 2μ and the mean stress do.
-  // Written in scalars: an array filled by a vector subtraction and then patched element-wise costs a failed
-  // store-to-load forwarding (≈ 10 ns) when it is read back.
+  // Written in scalars: an array filled by a vector subtraction and then patched element-wise is read back
+  // through a failed store-to-load forwarding (docs/performance.md).
   const double e0 = strain[0] - inelastic_strain[0];
   const double e1 = strain[1] - inelastic_strain[1];
   const double e2 = strain[2] - inelastic_strain[2];

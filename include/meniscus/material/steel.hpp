@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // Solidifying plain-carbon steel: Kozlowski III (austenite), Zhu's δ law (ferrite), J2 liquid/mushy model.
 //
-// Phase-switching rule (steel-properties.md Appendix A, step 4; Li & Thomas 2004 [R]; the paper §4.1–4.2 [P]):
+// Phase-switching rule (Li & Thomas 2004, Metall. Mater. Trans. B 35B:1151 [R]; Koric, Hibbeler & Thomas 2009
+// §4.1–4.2 [P]; tags as in docs/materials.md):
 //   T ≥ T_sol                              → liquid: J2 with σ_Y = 0.01 MPa, ε̃ reset to 0 (no memory on re-solidifying)
 //   T < creep cut-off                      → elastic (both laws are fitted above ≈ 950 °C; Zhu's n is singular at 108 °C)
 //   (δ + α) share of the solid > 10 %      → Zhu's δ-ferrite law
@@ -50,7 +51,7 @@ struct Steel {
     double reference_power;         ///< |ε̃_r|^f2_r
   };
 
-  /// From a steel MaterialConfig; empty tables are generated from the specification (resolve_steel_tables).
+  /// From a steel MaterialConfig; empty tables are generated from the defaults (resolve_steel_tables).
   static Params make_params(const MaterialConfig& m);
   static PointResponse update(const Params& p, const State& old, const PointInput& in, State& next);
   static void make_stress_free(const Params& p, const Voigt6& strain, double temperature, State& s);

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Temperature- and composition-dependent properties of plain-carbon steel, and the generated property tables.
 //
-// Every property is data: these functions are the specification's defaults (steel-properties.md §5), sampled
+// Every property is data: these functions are the defaults of docs/materials.md ("Steel properties"), sampled
 // into Table1D by resolve_steel_tables, and a deck replaces any of them with its own table.
 //   §5.1 conductivity, Harste 1989 [R]: k = f_α k_α + f_γ k_γ + f_δ k_δ + f_l k_l
 //   §5.2 enthalpy [S]: EN 1993-1-2 c(T) integrated up to 900 °C, then phase-weighted H_γ, H_δ, H_l with
@@ -37,7 +37,7 @@ double steel_thermal_strain(double temperature, double reference, const PhaseMod
 /// L_f 271 kJ/kg. Sets the model to steel. Returns false (and changes nothing) for an unknown name.
 bool apply_steel_grade(std::string_view grade, MaterialConfig& m);
 
-/// Fills every EMPTY table of m.thermal, m.elastic and m.steel.ferrite_fraction from the specification (and a
+/// Fills every EMPTY table of m.thermal, m.elastic and m.steel.ferrite_fraction from the defaults (and a
 /// zero density or latent heat with the defaults above); tables the user gave are kept. The tables are uniform
 /// with a spacing of about 1 °C, anchored so that T_sol and T_liq are grid points, from 0 to 2000 °C. A user
 /// liquid_fraction table drives the phase split used for the other generated tables.

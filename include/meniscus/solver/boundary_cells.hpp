@@ -1,16 +1,13 @@
 // SPDX-License-Identifier: MIT
-// The split of every block's cells into boundary cells (those touching a node that another rank shares) and
-// interior cells, so that the exchange of the shared nodes' terms runs while the interior cells are computed:
-//   boundary cells → NodalSum::begin → interior cells → NodalSum::finish.
-// Only boundary cells have corners at shared nodes, so those terms are complete when the exchange starts.
+// The order of a rank's cells for the overlapped passes (model/cell_subset.hpp): boundary cells (those touching a
+// node another rank shares) first, then the interior cells.
 //
-// Each block holds the two subsets as runs of consecutive cells. After the partition a rank's boundary cells
-// are scattered through its cells (one in twenty on a 40³ cube cut across its fastest index), and a pass over
-// scattered cells misses the cache on every per-cell array: measured, a boundary cell then cost 2 (3D) to 4 (2D)
-// times an interior one, and the 2-rank 3D step 10 % more. So the local cells are first reordered within
-// each block, boundary cells first, both groups in global order; Distribution::cell_global, the facets' cells
-// and the gmsh tags follow, so outputs, checkpoints and messages are unchanged. Nodes keep their order; the
-// nodal sums add the corners in global cell order whatever the local order (core/corner_sum.hpp).
+// After the partition a rank's boundary cells are scattered through its cells (one in twenty on a 40³ cube cut
+// across its fastest index), and a pass over scattered cells misses the cache on every per-cell array
+// (docs/parallel.md has the measured cost). So the local cells are reordered within each block, boundary cells
+// first, both groups in global order; Distribution::cell_global, the facets' cells and the gmsh tags follow, so
+// outputs, checkpoints and messages are unchanged. Nodes keep their order; the nodal sums add the corners in
+// global cell order whatever the local order (core/corner_sum.hpp).
 #pragma once
 #include <cstdint>
 #include <span>

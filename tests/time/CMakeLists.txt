@@ -1,0 +1,1 @@
+meniscus_add_test(NAME test_step_control SOURCES test_step_control.cpp LIBS meniscus_time LABELS unit)
