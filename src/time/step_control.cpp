@@ -58,9 +58,13 @@ StepChoice choose_step(const TimeControl& tc, double time, double dt_prev, const
     c.control = StepControl::thermal_limit;
   }
   c.nominal = dt;
-  if (dt > dt_max) {
+  if (dt >= dt_max) {
     dt = dt_max;
     c.control = StepControl::landing;
+  } else if (dt_max < 2.0 * dt) {
+    // Land in two equal steps rather than one full step and a sliver: a step of 1e-14 s would divide a
+    // prescribed displacement's increment by it, and it says nothing about the run's resolution.
+    dt = 0.5 * dt_max;
   }
   c.dt = dt;
   return c;

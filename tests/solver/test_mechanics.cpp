@@ -204,7 +204,8 @@ TEST(Mechanics, RestrainedBarHeatedFollowsThermalStressUntilYield) {
 
 TEST(Mechanics, ScheduledTargetStepIsFollowedAndKeepsTheQuasiStaticAnswer) {
   // The restrained bar again, with a target step growing 4x over the run: every step takes the schedule's value
-  // at its start (or lands on an output), the masses follow without a forced pass each step, and the stress is
+  // at its start (or lands on an output: the last step, and before it the first of two equal steps when the
+  // output is less than two steps away), the masses follow without a forced pass each step, and the stress is
   // still −E α ΔT.
   const RestrainedBar bar = restrained_bar(1e30, 0.5, Table1D({0.0, 0.2}, {5e-5, 2e-4}));
   const test::SimpleMaterial& sm = bar.material;
@@ -217,7 +218,10 @@ TEST(Mechanics, ScheduledTargetStepIsFollowedAndKeepsTheQuasiStaticAnswer) {
     const double t0 = sim.time();
     sim.step(0.5);
     ++steps;
-    if (std::abs(sim.last_dt() - expected) > 1e-12 * expected && sim.time() < 0.5 - 1e-12) ++off_schedule;
+    const double half_way = 0.5 * (0.5 - t0);  // the first of two equal steps to the output
+    if (std::abs(sim.last_dt() - expected) > 1e-12 * expected && sim.time() < 0.5 - 1e-12 &&
+        std::abs(sim.last_dt() - half_way) > 1e-12 * half_way)
+      ++off_schedule;
     ASSERT_LE(sim.last_dt(), expected * (1.0 + 1e-12)) << "t = " << t0;
   }
   EXPECT_EQ(off_schedule, 0);

@@ -84,5 +84,19 @@ TEST(StepControl, LandingCutsTheStepAndKeepsTheNominalOne) {
   EXPECT_STREQ(to_string(c.control), "output time");
 }
 
+TEST(StepControl, AnOutputWithinTwoStepsIsReachedInTwoEqualSteps) {
+  TimeControl tc = control();
+  tc.target_dt = Table1D(1e-4);
+  // 1e-4 + 1e-14 to go: not a full step and a 1e-14 s sliver, but two steps of half of it.
+  const double to_go = 1e-4 + 1e-14;
+  const StepChoice first = choose_step(tc, 0.0, 0.0, {1.0, 1.0, 1.0}, to_go);
+  EXPECT_EQ(first.control, StepControl::target);
+  EXPECT_DOUBLE_EQ(first.dt, 0.5 * to_go);
+  const StepChoice second = choose_step(tc, first.dt, first.dt, {1.0, 1.0, 1.0}, to_go - first.dt);
+  EXPECT_EQ(second.control, StepControl::landing);
+  EXPECT_DOUBLE_EQ(second.dt, to_go - first.dt);
+  EXPECT_GT(second.dt, 0.49e-4);
+}
+
 }  // namespace
 }  // namespace meniscus

@@ -75,6 +75,7 @@ class Simulation {
   double time() const { return time_; }
   long steps() const { return steps_; }
   double last_dt() const { return dt_prev_; }
+  double nominal_dt() const { return dt_nominal_; }  ///< the last step before any cut to land on an output
   /// The mass-scaling target step now (time.target_dt, a constant or a schedule in simulated time).
   double target_dt() const { return deck_.time.target_dt(time_); }
   const EnergyAudit& energy() const { return energy_; }

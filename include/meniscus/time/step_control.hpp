@@ -6,7 +6,9 @@
 //   target_dt > 0     Δt = target (variable mass scaling: when the target exceeds f·Δt_mech the masses must be
 //                     rescaled before the step, which restores f·Δt_mech ≥ target)
 //   neither           Δt = f·Δt_mech, growing by at most 10 % a step (LULESH's deltatimemultub)
-//   then              Δt ≤ f·Δt_th unless the heat sub-cycles, and Δt shortened to land on the next output time.
+//   then              Δt ≤ f·Δt_th unless the heat sub-cycles, and Δt shortened to land on the next output time:
+//                     exactly on it when it is within one step, in two equal steps when it is within two (no
+//                     sliver of a step before an output).
 //
 // Until some cell is active (all liquid and skipped) the running mechanical limit is unlimited; the limit of
 // every cell evaluated as if active at t = 0 stands in for it.
