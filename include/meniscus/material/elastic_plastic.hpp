@@ -36,6 +36,10 @@ struct ElasticPlastic {
   /// element loop from overlapping neighbouring cells and returned its 80-byte response through memory.
   static PointResponse update(const Params& p, const State& old, const PointInput& in, State& next);
   static void make_stress_free(const Params& p, const Voigt6& strain, double temperature, State& s);
+  /// Consistent tangent of the update that took `old` to `next` under `in` with response `r` (tangent.hpp):
+  /// elastic, or 2μθ(I_dev − n⊗n) + K 1⊗1 with θ = σ_Y/σ̄* after a return. Implicit path only.
+  static void tangent(const Params& p, const State& old, const PointInput& in, const State& next,
+                      const PointResponse& r, Tangent6& d);
   static double equivalent_plastic_strain(const State& s) { return s.equivalent_plastic_strain; }
   static int active_law(const State& s) { return static_cast<int>(s.law); }
 };

@@ -9,13 +9,17 @@
 //   static void          make_stress_free(const Params&, const Voigt6& strain, double temperature, State& s);
 //   static double        equivalent_plastic_strain(const State&);   // for output (≥ 0)
 //   static int           active_law(const State&);                  // ActiveLaw, for output
+//   static void          tangent(const Params&, const State& old, const PointInput&, const State& next,
+//                                const PointResponse&, Tangent6& d);   // consistent dσ/dε (implicit only)
 //
 // Inputs are the TOTAL small strain at t_{n+1} (3-D, so 2-D elements pass ε_zz = 0 or the generalized plane
 // strain value), the temperature at t_{n+1} and the step. The model subtracts its own thermal strain. It
 // returns the Cauchy stress and the current tangent bulk and shear moduli the stable step needs. Nothing is
 // allocated and nothing is hidden: the same call at a material point (tests, `meniscus material-point`) and in
-// an element gives the same answer.
+// an element gives the same answer. `tangent` is a separate call fed by the update's inputs and result
+// (material/tangent.hpp), so the explicit path, which needs only K and G, never computes it.
 #pragma once
+#include <array>
 #include <cstdint>
 
 #include "meniscus/core/voigt.hpp"
@@ -36,6 +40,9 @@ struct PointResponse {
   int iterations = 0;          ///< local Newton iterations (0 for elastic or closed-form updates)
   bool converged = true;       ///< false: the local solve failed; the solver stops and reports the point
 };
+
+/// Consistent tangent dσ/dγ, row-major 6×6, engineering shear strains (material/tangent.hpp).
+using Tangent6 = std::array<double, 36>;
 
 /// Which constitutive law acted at a point in its last update (HDF5 field `active_law`).
 enum class ActiveLaw : std::int32_t { elastic = 0, liquid = 1, kozlowski = 2, delta_ferrite = 3, plastic = 4 };

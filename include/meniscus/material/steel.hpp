@@ -54,6 +54,10 @@ struct Steel {
   static Params make_params(const MaterialConfig& m);
   static PointResponse update(const Params& p, const State& old, const PointInput& in, State& next);
   static void make_stress_free(const Params& p, const Voigt6& strain, double temperature, State& s);
+  /// Consistent tangent of the update that took `old` to `next` under `in` with response `r` (tangent.hpp): the
+  /// liquid's radial return, or the creep laws' return with 3μ dΔ/dσ̃* = 3μ/(3μ + S′). Implicit path only.
+  static void tangent(const Params& p, const State& old, const PointInput& in, const State& next,
+                      const PointResponse& r, Tangent6& d);
   static double equivalent_plastic_strain(const State& s) { return s.equivalent_strain < 0 ? -s.equivalent_strain : s.equivalent_strain; }
   static int active_law(const State& s) { return static_cast<int>(s.law); }
 
