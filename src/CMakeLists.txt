@@ -1,6 +1,6 @@
 # One static library per area; each area's CMakeLists.txt lists its sources explicitly.
 # Order matters only for readability: targets may be referenced before they are defined.
-set(MENISCUS_AREAS core parallel material mesh io input element thermal mechanics solver contact verification)
+set(MENISCUS_AREAS core parallel material mesh io input element thermal mechanics solver contact verification implicit)
 foreach(area IN LISTS MENISCUS_AREAS)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt")
     add_subdirectory(${area})

@@ -16,7 +16,7 @@ function(meniscus_add_test)
                        ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
 endfunction()
 
-foreach(area IN ITEMS core material mesh io input element thermal mechanics solver contact verification cli mpi)
+foreach(area IN ITEMS core material mesh io input element thermal mechanics solver contact verification implicit cli mpi)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt")
     add_subdirectory(${area})
   endif()

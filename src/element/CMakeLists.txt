@@ -1,3 +1,3 @@
-add_library(meniscus_element STATIC element_geometry.cpp)
+add_library(meniscus_element STATIC element_geometry.cpp element_stiffness.cpp)
 target_include_directories(meniscus_element PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(meniscus_element PUBLIC meniscus_core PRIVATE meniscus_warnings)
