@@ -3,7 +3,8 @@
 add_library(meniscus_implicit STATIC
   sparse_matrix.cpp
   linear_solver.cpp
-  mechanics_implicit.cpp)
+  mechanics_implicit.cpp
+  thermal_implicit.cpp)
 target_include_directories(meniscus_implicit PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(meniscus_implicit PUBLIC meniscus_solver meniscus_element meniscus_material meniscus_core
                       Eigen3::Eigen PRIVATE meniscus_warnings)
