@@ -61,10 +61,13 @@ void SparseMatrix::add_block(const std::int32_t* dofs, int m, const double* ke) 
     if (col < 0) continue;
     const int* first = inner + outer[col];
     const int* last = inner + outer[col + 1];
+    const int* prev = nullptr;  // the last row found: a node's components are consecutive rows of the column
     for (int i = 0; i < m; ++i) {
-      if (dofs[i] < 0) continue;
-      const int* it = std::lower_bound(first, last, dofs[i]);  // present by construction
-      values[it - inner] += ke[i * m + j];
+      const int row = dofs[i];
+      if (row < 0) continue;
+      const int* it = prev && prev + 1 < last && prev[1] == row ? prev + 1 : std::lower_bound(first, last, row);
+      values[it - inner] += ke[i * m + j];  // present by construction
+      prev = it;
     }
   }
 }

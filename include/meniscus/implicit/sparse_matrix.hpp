@@ -4,8 +4,9 @@
 //
 // Storage is compressed sparse column (Eigen's default, what its solvers and the SuiteSparse wrappers take), with
 // the row indices of every column sorted. An element block K_e over the DOFs d_0 … d_{m−1} is added entry by entry:
-// entry (d_i, d_j) is found by binary search in column d_j (a column holds ≈ 20 rows in 2D, ≈ 80 in 3D), so no
-// map of the cells' slots is stored. Prescribed DOFs are eliminated symmetrically (their rows and columns zeroed,
+// entry (d_i, d_j) is found by binary search in column d_j (a column holds ≈ 20 rows in 2D, ≈ 80 in 3D), or, when
+// d_i follows the row just found (a node's components), as the next entry, so no map of the cells' slots is
+// stored (it would take 2.3 kB per hex8). Prescribed DOFs are eliminated symmetrically (their rows and columns zeroed,
 // a one on the diagonal), which keeps a symmetric matrix symmetric; the caller zeroes their residual.
 #pragma once
 #include <cstdint>
