@@ -28,7 +28,7 @@ find_package(GSL REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 QUIET)
 find_package(fmt REQUIRED)
-find_package(SuiteSparse)  # CHOLMOD and UMFPACK for the implicit solver (implicit/linear_solver.hpp)
+find_package(SuiteSparse REQUIRED)  # CHOLMOD and UMFPACK: the implicit direct solvers (docs/implicit.md)
 
 # Warnings as errors on our own code only (imported targets are SYSTEM includes).
 add_library(meniscus_warnings INTERFACE)

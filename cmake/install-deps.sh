@@ -5,12 +5,13 @@ set -euo pipefail
 
 packages=(
   build-essential cmake ninja-build pkg-config   # toolchain
-  libeigen3-dev                                  # small dense tensors
+  libeigen3-dev                                  # small dense tensors, sparse matrices
   libopenmpi-dev openmpi-bin                     # MPI
   libmetis-dev                                   # graph partitioning
   libhdf5-openmpi-dev                            # parallel HDF5 output
   libgmsh-dev gmsh                               # mesh reading / on-the-fly meshing
   libgsl-dev                                     # root finding, erf (reference solutions)
+  libsuitesparse-dev                             # CHOLMOD, UMFPACK: the implicit mode's sparse direct solvers
   libgtest-dev libgmock-dev                      # unit tests
   libbenchmark-dev                               # micro-benchmarks
   libtomlplusplus-dev                            # TOML decks with line/column errors

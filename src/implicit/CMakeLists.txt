@@ -7,8 +7,4 @@ add_library(meniscus_implicit STATIC
   thermal_implicit.cpp)
 target_include_directories(meniscus_implicit PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(meniscus_implicit PUBLIC meniscus_solver meniscus_element meniscus_material meniscus_core
-                      Eigen3::Eigen PRIVATE meniscus_warnings)
-if(TARGET SuiteSparse::SuiteSparse)
-  target_link_libraries(meniscus_implicit PRIVATE SuiteSparse::SuiteSparse)
-  target_compile_definitions(meniscus_implicit PRIVATE MENISCUS_HAVE_SUITESPARSE)
-endif()
+                      Eigen3::Eigen PRIVATE SuiteSparse::SuiteSparse meniscus_warnings)

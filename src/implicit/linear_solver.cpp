@@ -2,14 +2,12 @@
 // The four sparse direct solvers behind LinearSolver (see the header).
 #include "meniscus/implicit/linear_solver.hpp"
 
+#include <Eigen/CholmodSupport>
 #include <Eigen/OrderingMethods>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseLU>
-#include <stdexcept>
-#ifdef MENISCUS_HAVE_SUITESPARSE
-#include <Eigen/CholmodSupport>
 #include <Eigen/UmfPackSupport>
-#endif
+#include <stdexcept>
 
 namespace meniscus {
 namespace {
@@ -50,7 +48,6 @@ std::int64_t EigenSolver<Lu, LinearSolverKind::eigen_lu>::factor_nonzeros() cons
   return solver_.nnzL() + solver_.nnzU();
 }
 
-#ifdef MENISCUS_HAVE_SUITESPARSE
 using Cholmod = Eigen::CholmodSupernodalLLT<Matrix, Eigen::Lower>;
 using Umfpack = Eigen::UmfPackLU<Matrix>;
 template <>
@@ -61,7 +58,6 @@ template <>
 std::int64_t EigenSolver<Umfpack, LinearSolverKind::umfpack>::factor_nonzeros() const {
   return solver_.matrixL().nonZeros() + solver_.matrixU().nonZeros();  // extracts copies: statistics only
 }
-#endif
 
 }  // namespace
 
@@ -75,49 +71,22 @@ const char* linear_solver_name(LinearSolverKind kind) {
   return "?";
 }
 
-bool linear_solver_available(LinearSolverKind kind) {
-#ifdef MENISCUS_HAVE_SUITESPARSE
-  (void)kind;
-  return true;
-#else
-  return kind == LinearSolverKind::eigen_ldlt || kind == LinearSolverKind::eigen_lu;
-#endif
-}
-
 bool linear_solver_symmetric(LinearSolverKind kind) {
   return kind == LinearSolverKind::eigen_ldlt || kind == LinearSolverKind::cholmod;
 }
 
-LinearSolverKind default_symmetric_solver() {
-#ifdef MENISCUS_HAVE_SUITESPARSE
-  return LinearSolverKind::cholmod;
-#else
-  return LinearSolverKind::eigen_ldlt;
-#endif
-}
+LinearSolverKind default_symmetric_solver() { return LinearSolverKind::cholmod; }
 
-LinearSolverKind default_general_solver() {
-#ifdef MENISCUS_HAVE_SUITESPARSE
-  return LinearSolverKind::umfpack;
-#else
-  return LinearSolverKind::eigen_lu;
-#endif
-}
+LinearSolverKind default_general_solver() { return LinearSolverKind::umfpack; }
 
 std::unique_ptr<LinearSolver> make_linear_solver(LinearSolverKind kind) {
   switch (kind) {
     case LinearSolverKind::eigen_ldlt: return std::make_unique<EigenSolver<Ldlt, LinearSolverKind::eigen_ldlt>>();
     case LinearSolverKind::eigen_lu: return std::make_unique<EigenSolver<Lu, LinearSolverKind::eigen_lu>>();
-#ifdef MENISCUS_HAVE_SUITESPARSE
     case LinearSolverKind::cholmod: return std::make_unique<EigenSolver<Cholmod, LinearSolverKind::cholmod>>();
     case LinearSolverKind::umfpack: return std::make_unique<EigenSolver<Umfpack, LinearSolverKind::umfpack>>();
-#else
-    case LinearSolverKind::cholmod:
-    case LinearSolverKind::umfpack: break;
-#endif
   }
-  throw std::invalid_argument(std::string("linear solver '") + linear_solver_name(kind) +
-                              "' is not compiled in (SuiteSparse was not found at configure time)");
+  throw std::invalid_argument("unknown linear solver kind");
 }
 
 }  // namespace meniscus

@@ -130,7 +130,6 @@ TEST(Newton, SolutionDoesNotDependOnTheDirectSolver) {
             steel ? 1300.0 : 1100.0, steel ? 1400.0 : 1450.0, 1.0, LinearSolverKind::eigen_ldlt};
     const Outcome a = solve_patch(p);
     for (LinearSolverKind kind : {LinearSolverKind::eigen_lu, LinearSolverKind::cholmod, LinearSolverKind::umfpack}) {
-      if (!linear_solver_available(kind)) continue;
       p.solver = kind;
       const Outcome b = solve_patch(p);
       ASSERT_TRUE(a.report.converged() && b.report.converged());

@@ -94,7 +94,7 @@ TEST(SparseMatrix, EverySolverMatchesADenseLu) {
     const Eigen::VectorXd ref = Eigen::MatrixXd(a->eigen()).partialPivLu().solve(bv);
     for (LinearSolverKind kind : {LinearSolverKind::eigen_ldlt, LinearSolverKind::eigen_lu, LinearSolverKind::cholmod,
                                   LinearSolverKind::umfpack}) {
-      if (!linear_solver_available(kind) || (!symmetric && linear_solver_symmetric(kind))) continue;
+      if (!symmetric && linear_solver_symmetric(kind)) continue;
       auto solver = make_linear_solver(kind);
       solver->analyze(*a);
       ASSERT_TRUE(solver->factorize(*a)) << linear_solver_name(kind);

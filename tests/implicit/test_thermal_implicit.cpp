@@ -295,7 +295,6 @@ TEST(ThermalImplicit, BoundaryHeatEqualsStoredEnthalpyChangeToRoundOff) {
   s.length = {0.012, 0.01, 1.0};
   const Mesh mesh = make_box_mesh(s);
   for (LinearSolverKind kind : {LinearSolverKind::eigen_lu, LinearSolverKind::umfpack}) {
-    if (!linear_solver_available(kind)) continue;
     Model m = build_model(deck, mesh);
     const ImplicitRun run = run_implicit(m, 0.05, 1.0, kind);
     ASSERT_TRUE(run.converged);

@@ -2,12 +2,16 @@
 // Sparse direct solvers of the implicit Newton behind one small interface: analyse the pattern once, factorize
 // the values of every iteration, solve.
 //
-//   eigen_ldlt  Eigen SimplicialLDLT, AMD ordering            symmetric (the mechanical tangent, tangent.hpp)
-//   eigen_lu    Eigen SparseLU, COLAMD ordering               general (the heat Jacobian: k′(T) and h′(T) terms)
-//   cholmod     CHOLMOD supernodal LLᵀ (SuiteSparse), AMD/METIS   symmetric positive definite
-//   umfpack     UMFPACK multifrontal LU (SuiteSparse)         general
-// The choice between them was made by measurement (docs/implicit.md, "Sparse direct solver"; benchmarks/implicit/
-// bench_linear_solver.cpp). Davis 2006, "Direct Methods for Sparse Linear Systems" (SIAM), describes all four.
+//   eigen_ldlt  Eigen SimplicialLDLT, AMD ordering             symmetric (reads the lower triangle)
+//   eigen_lu    Eigen SparseLU, COLAMD ordering                general
+//   cholmod     CHOLMOD supernodal LLᵀ (SuiteSparse), AMD      symmetric positive definite — the default for the
+//               mechanical tangent (symmetric: material/tangent.hpp)
+//   umfpack     UMFPACK multifrontal LU (SuiteSparse)          general — the default for the heat Jacobian (k′(T),
+//               h′(T) make it unsymmetric) and for any unsymmetric tangent
+// Chosen by measurement on a 150k-DOF 2-D slice (docs/implicit.md, "Sparse direct solver";
+// benchmarks/implicit/compare_solvers.sh): CHOLMOD factorizes 6.5× faster than SimplicialLDLT with the same
+// memory, UMFPACK 2.2× faster than SparseLU with 30 % less. Davis 2006, "Direct Methods for Sparse Linear
+// Systems" (SIAM), describes all four. A Cholesky of an indefinite matrix fails (factorize() returns false).
 // One virtual call per factorization, never inside an element loop.
 #pragma once
 #include <cstdint>
@@ -22,8 +26,6 @@ namespace meniscus {
 enum class LinearSolverKind { eigen_ldlt, eigen_lu, cholmod, umfpack };
 
 const char* linear_solver_name(LinearSolverKind kind);
-/// Whether the solver was compiled in (the SuiteSparse ones need libsuitesparse-dev at configure time).
-bool linear_solver_available(LinearSolverKind kind);
 /// Whether it needs a symmetric matrix (it reads one triangle).
 bool linear_solver_symmetric(LinearSolverKind kind);
 
@@ -46,7 +48,6 @@ class LinearSolver {
   virtual LinearSolverKind kind() const = 0;
 };
 
-/// Throws std::invalid_argument when the kind is not compiled in.
 std::unique_ptr<LinearSolver> make_linear_solver(LinearSolverKind kind);
 
 }  // namespace meniscus
