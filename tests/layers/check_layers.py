@@ -13,18 +13,19 @@ ALLOWED = {
     "core": [],
     "mesh": ["core"],
     "parallel": ["core", "mesh"],
-    "element": ["core", "mesh"],
+    "element": ["core", "mesh", "material"],
     "material": ["core"],
     "model": ["core", "mesh", "element", "material"],
     "thermal": ["core", "mesh", "element", "material", "model"],
     "mechanics": ["core", "mesh", "element", "material", "model"],
     "contact": ["core", "mesh", "element", "material", "model"],
+    "implicit": ["core", "mesh", "element", "material", "model", "thermal", "mechanics"],
     "time": ["core"],
     "io": ["core", "mesh", "parallel"],
     "verification": ["core"],
     "input": ["core", "mesh", "element", "material", "model", "contact", "time", "io", "parallel"],
     "solver": ["core", "mesh", "parallel", "element", "material", "model", "thermal", "mechanics", "contact",
-               "time", "io", "input", "verification"],
+               "implicit", "time", "io", "input", "verification"],
 }
 INCLUDE = re.compile(r'^\s*#\s*include\s+"meniscus/([a-z_]+)/')
 
