@@ -4,6 +4,8 @@
 
 #include <cstddef>
 
+#include "meniscus/element/point_kinematics.hpp"
+
 namespace meniscus {
 namespace {
 
@@ -97,18 +99,7 @@ void add_residual(const CellGeometry& g, const Voigt6* stress, double khg, const
 
 template <int D>
 Voigt6 strain(const CellGeometry& g, int q, const double* ue, double ez) {
-  const int n = g.nodes;
-  const double* b = g.gradient + static_cast<std::size_t>(q) * n * D;
-  double gr[3][3] = {};  // ∂u_i/∂x_j
-  for (int a = 0; a < n; ++a)
-    for (int i = 0; i < D; ++i)
-      for (int j = 0; j < D; ++j) gr[i][j] += ue[a * 3 + i] * b[a * D + j];
-  if constexpr (D == 2) {
-    return {gr[0][0], gr[1][1], ez, 0.0, 0.0, 0.5 * (gr[0][1] + gr[1][0])};
-  } else {
-    return {gr[0][0], gr[1][1], gr[2][2], 0.5 * (gr[1][2] + gr[2][1]), 0.5 * (gr[0][2] + gr[2][0]),
-            0.5 * (gr[0][1] + gr[1][0])};
-  }
+  return small_strain<D>(g.gradient + static_cast<std::size_t>(q) * g.nodes * D, ue, ez);
 }
 
 }  // namespace

@@ -7,23 +7,12 @@
 #include <vector>
 
 #include "meniscus/element/element_stiffness.hpp"
+#include "meniscus/element/point_kinematics.hpp"
 #include "meniscus/mesh/reference_cell.hpp"
 #include "meniscus/material/tangent.hpp"
 
 namespace meniscus {
 namespace {
-
-/// Shape values at the 2^D Gauss points (the full-integration point temperatures, as the explicit kernel).
-template <int D>
-struct GaussShape {
-  double N[1 << D][1 << D];
-  GaussShape() {
-    for (int q = 0; q < (1 << D); ++q) {
-      const auto p = shape::gauss_point<D>(q);
-      shape::values<D>(p.data(), N[q]);
-    }
-  }
-};
 
 template <class M, int D>
 void assemble_block(Model& m, int block_index, Block& blk, MaterialPoints<M>& mp, const MechanicsDofs& dofs,
@@ -31,7 +20,7 @@ void assemble_block(Model& m, int block_index, Block& blk, MaterialPoints<M>& mp
                     SparseMatrix* K, MechanicsAssembly& out) {
   constexpr int n = shape::Reference<D>::nodes;
   constexpr int max_points = 1 << D;
-  static const GaussShape<D> gauss;
+  const GaussShape<D>& gauss = gauss_shape<D>();
   const ElementGeometry& g = blk.geometry;
   const int np = g.points;
   const double liquidus = m.thermal_materials[blk.thermal_material].liquidus;

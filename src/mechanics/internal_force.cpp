@@ -4,43 +4,16 @@
 #include <cmath>
 #include <variant>
 
-#include "meniscus/mesh/reference_cell.hpp"
+#include "meniscus/element/point_kinematics.hpp"
 
 namespace meniscus {
 namespace {
-
-/// Shape values at the 2^D Gauss points, for interpolating the temperature at full-integration points.
-template <int D>
-struct GaussShape {
-  double N[1 << D][1 << D];
-  GaussShape() {
-    for (int q = 0; q < (1 << D); ++q) {
-      const auto p = shape::gauss_point<D>(q);
-      shape::values<D>(p.data(), N[q]);
-    }
-  }
-};
-
-template <int D>
-inline Voigt6 strain_at(const double* b, const double* ue, double ez) {
-  constexpr int n = shape::Reference<D>::nodes;
-  double g[3][3] = {};  // displacement gradient ∂u_i/∂x_j
-  for (int a = 0; a < n; ++a)
-    for (int i = 0; i < D; ++i)
-      for (int j = 0; j < D; ++j) g[i][j] += ue[a * 3 + i] * b[a * D + j];
-  if constexpr (D == 2) {
-    return {g[0][0], g[1][1], ez, 0.0, 0.0, 0.5 * (g[0][1] + g[1][0])};
-  } else {
-    return {g[0][0], g[1][1], g[2][2], 0.5 * (g[1][2] + g[2][1]), 0.5 * (g[0][2] + g[2][0]),
-            0.5 * (g[0][1] + g[1][0])};
-  }
-}
 
 template <class M, int D>
 void update_block(Model& m, const NodalSink& forces, int block_index, Block& blk, MaterialPoints<M>& mp,
                   CellRange cells, double dt, double b1, MechanicsSums& s) {
   constexpr int n = shape::Reference<D>::nodes;
-  static const GaussShape<D> gauss;
+  const GaussShape<D>& gauss = gauss_shape<D>();
   const ElementGeometry& g = blk.geometry;
   const int np = g.points, nh = g.hourglass_modes;
   const double liquidus = m.thermal_materials[blk.thermal_material].liquidus;
@@ -84,7 +57,7 @@ void update_block(Model& m, const NodalSink& forces, int block_index, Block& blk
 
     if (all_liquid && blk.skip_liquid) {
       for (int q = 0; q < np; ++q)
-        M::make_stress_free(mp.params, strain_at<D>(g.gradient_of(c, q), ue, ez), Tm, mp.new_state[g.point(c, q)]);
+        M::make_stress_free(mp.params, small_strain<D>(g.gradient_of(c, q), ue, ez), Tm, mp.new_state[g.point(c, q)]);
       for (int k = 0; k < 6; ++k) sig_out[k] = 0.0;
       sink.skip<D>(cell, n, conn);
       blk.lame_lambda[c] = 0.0;
@@ -103,7 +76,7 @@ void update_block(Model& m, const NodalSink& forces, int block_index, Block& blk
       const double* b = g.gradient_of(c, q);
       const double w = g.point_weight[p];
       PointInput in;
-      in.strain = strain_at<D>(b, ue, ez);
+      in.strain = small_strain<D>(b, ue, ez);
       in.dt = dt;
       if (np == 1) {
         in.temperature = Tm;
