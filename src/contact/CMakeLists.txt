@@ -4,7 +4,8 @@
 add_library(meniscus_contact STATIC
   gap_conductance.cpp
   mold_surface.cpp
-  mold_contact.cpp)
+  mold_contact.cpp
+  mold_placement.cpp)
 target_include_directories(meniscus_contact PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(meniscus_contact PUBLIC meniscus_core
-                      PRIVATE meniscus_warnings)
+                      PRIVATE fmt::fmt meniscus_warnings)

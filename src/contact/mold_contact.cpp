@@ -35,7 +35,8 @@ double facet_area(const Mesh& mesh, const std::int32_t* fn) {
 }  // namespace
 
 MoldContact::MoldContact(const ContactConfig& c, const Mesh& mesh, const Model& model, CornerSum sum)
-    : mold_temperature_(c.mold_temperature), friction_(c.friction), penalty_scale_(c.penalty_scale),
+    : mold_temperature_(c.mold_temperature), heat_mode_(c.heat), heat_flux_(c.heat_flux),
+      heat_coefficient_(c.heat_transfer_coefficient), friction_(c.friction), penalty_scale_(c.penalty_scale),
       dim_(mesh.dim()), sum_(std::move(sum)) {
   const FacetSet* fs = mesh.find_facet_set(c.group);
   if (!fs) throw InputError(c.where.str() + ": no facet set '" + c.group + "' in the mesh for the contact");
@@ -231,17 +232,52 @@ void MoldContact::add_forces(const Model& m, double t, double dt, std::vector<do
   sums_ = s;
 }
 
+double MoldContact::conductance_at(std::size_t i, double ts, double tm, double t) const {
+  switch (heat_mode_) {
+    case ContactHeat::coefficient: return heat_coefficient_(t);
+    case ContactHeat::flux: return 0.0;  // not used: the flux itself is prescribed
+    case ContactHeat::gap_law: break;
+  }
+  return conductance_(gap_[i], ts, tm);
+}
+
 double MoldContact::add_heat(const Model& m, double t, std::vector<double>& heat) const {
-  const double tm = mold_temperature_(t);
   double total = 0.0;
+  if (heat_mode_ == ContactHeat::flux) {
+    const double q_out = heat_flux_(t);
+    for (std::size_t i = 0; i < nodes_.size(); ++i) {
+      const double q = -q_out * area_[i];
+      heat[nodes_[i]] += q;
+      total += q;
+    }
+    return total;
+  }
+  const double tm = mold_temperature_(t);
   for (std::size_t i = 0; i < nodes_.size(); ++i) {
     const int node = nodes_[i];
     const double ts = m.T[node];
-    const double q = conductance_(gap_[i], ts, tm) * (tm - ts) * area_[i];
+    const double q = conductance_at(i, ts, tm, t) * (tm - ts) * area_[i];
     heat[node] += q;
     total += q;
   }
   return total;
+}
+
+void MoldContact::surface_heat(const Model& m, double t, std::vector<double>& flux,
+                               std::vector<double>& conductance) const {
+  flux.assign(nodes_.size(), 0.0);
+  conductance.assign(nodes_.size(), 0.0);
+  const double tm = heat_mode_ == ContactHeat::flux ? 0.0 : mold_temperature_(t);
+  for (std::size_t i = 0; i < nodes_.size(); ++i) {
+    const double ts = m.T[nodes_[i]];
+    if (heat_mode_ == ContactHeat::flux) {
+      flux[i] = heat_flux_(t);
+      conductance[i] = 0.0;  // no mold temperature: a prescribed flux has no conductance
+      continue;
+    }
+    conductance[i] = conductance_at(i, ts, tm, t);
+    flux[i] = conductance[i] * (ts - tm);
+  }
 }
 
 std::vector<MoldContact> make_mold_contacts(const Deck& deck, const Mesh& mesh, const Model& model,

@@ -5,7 +5,9 @@ add_library(meniscus_input STATIC
   parse_deck.cpp
   material_tables.cpp
   validate_deck_against_mesh.cpp
-  describe_deck.cpp)
+  describe_deck.cpp
+  source_map.cpp
+  sanity_checks.cpp)
 target_include_directories(meniscus_input PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(meniscus_input PUBLIC meniscus_core meniscus_material
                       PRIVATE tomlplusplus::tomlplusplus fmt::fmt meniscus_warnings)

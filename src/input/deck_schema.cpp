@@ -60,9 +60,11 @@ constexpr KeyDescriptor schema[] = {
    "Latent heat of solidification, also used by the thermal stable step (paper eq. 19). Required for "
    "elastic_plastic."},
   {"material.*.solidus", K::real, N::conditional, "", "°C", any, "",
-   "Solidus temperature. Required for elastic_plastic, and for steel without a grade."},
+   "Solidus temperature. Required for elastic_plastic; for steel, computed from the composition when neither "
+   "this nor the grade gives it (Won & Thomas 2001)."},
   {"material.*.liquidus", K::real, N::conditional, "", "°C", any, "",
-   "Liquidus temperature, greater than the solidus. Required for elastic_plastic, and for steel without a grade."},
+   "Liquidus temperature, greater than the solidus. Required for elastic_plastic; for steel, computed from the "
+   "composition when neither this nor the grade gives it: 1536 − (78 C + 7.6 Si + 4.9 Mn + 34.4 P + 38 S)."},
   {"material.*.enthalpy", K::temperature_table, N::optional, "", "J/kg", any, "",
    "Enthalpy including latent heat, strictly increasing; the alternative to `specific_heat`. It must cover "
    "every temperature the run reaches (it is held constant outside)."},
@@ -82,9 +84,23 @@ constexpr KeyDescriptor schema[] = {
   {"material.*.yield_stress", K::temperature_table, N::conditional, "", "Pa", positive, "",
    "Yield stress of the elastic-perfectly-plastic model. Required for elastic_plastic, refused for steel."},
   {"material.*.grade", K::string, N::optional, "", "", any, "",
-   "steel: a preset of the steel specification (e.g. `paper_0.27C`) applied before the other keys."},
+   "steel: a named composition applied before the other keys: `ultra_low_carbon` (0.003 %C), `low_carbon` "
+   "(0.05), `peritectic` (0.12), `medium_carbon` (0.40), `high_carbon` (0.80), or `paper_0.27C`, the paper's "
+   "steel with its published solidus 1411.79 °C and liquidus 1500.7 °C (docs/materials.md lists each "
+   "composition)."},
   {"material.*.carbon", K::real, N::optional, "0.27", "wt%", Range{0.0, 2.0, true, false}, "",
    "steel: carbon content."},
+  {"material.*.manganese", K::real, N::optional, "1.52", "wt%", Range{0.0, 3.0, false, false}, "",
+   "steel: manganese content (enters the computed solidus and liquidus)."},
+  {"material.*.silicon", K::real, N::optional, "0.34", "wt%", Range{0.0, 2.0, false, false}, "",
+   "steel: silicon content (enters the computed solidus and liquidus)."},
+  {"material.*.phosphorus", K::real, N::optional, "0.015", "wt%", Range{0.0, 0.2, false, false}, "",
+   "steel: phosphorus content (enters the computed solidus and liquidus)."},
+  {"material.*.sulfur", K::real, N::optional, "0.012", "wt%", Range{0.0, 0.2, false, false}, "",
+   "steel: sulfur content (enters the computed solidus and liquidus)."},
+  {"material.*.cooling_rate", K::real, N::optional, "10.0", "°C/s", positive, "",
+   "steel: cooling rate through the mushy zone used for the computed solidus (Won & Thomas's microsegregation "
+   "model; the solidus moves by about 4 °C per decade of rate)."},
   {"material.*.liquid_yield_stress", K::real, N::optional, "0.01e6", "Pa", positive, "",
    "steel: yield stress of the near-zero-strength J2 model above the solidus."},
   {"material.*.ferrite_switch", K::real, N::optional, "0.1", "", unit_interval, "",
@@ -192,6 +208,21 @@ constexpr KeyDescriptor schema[] = {
    "Emissivity of the strand surface (radiation across the gap)."},
   {"contact[].mold_emissivity", K::real, N::optional, "0.5", "", Range{0.0, 1.0, true, false}, "",
    "Emissivity of the mold hot face."},
+  {"contact[].heat_transfer", K::choice, N::optional, "\"gap\"", "", any, "gap|flux|coefficient",
+   "How heat crosses this contact. `gap`: the gap law of paper eq. 28 from the computed gap. `flux`: the "
+   "prescribed `heat_flux` profile. `coefficient`: q = h (T_mold − T) with the prescribed "
+   "`heat_transfer_coefficient`. The mechanics (penalty contact, friction, taper) are the same in every case."},
+  {"contact[].heat_flux", K::time_table, N::conditional, "", "W/m²", any, "",
+   "heat_transfer = \"flux\": heat flux out of the strand into the mold vs time (a measured mold heat-flux "
+   "profile q(z) enters as q(t) with t = z / casting speed). Required for flux."},
+  {"contact[].heat_transfer_coefficient", K::time_table, N::conditional, "", "W/(m² K)", non_negative, "",
+   "heat_transfer = \"coefficient\": h vs time, q = h (mold_temperature − T) into the strand. Required for "
+   "coefficient."},
+  {"contact[].adjust", K::boolean, N::optional, "false", "", any, "",
+   "A strand surface that starts behind this mold is refused unless this is true. Then the whole polyline is "
+   "moved outward, every segment parallel to itself by the deepest initial penetration (so the deepest node "
+   "just touches and no node starts inside), before the run; nothing else moves (cf. Abaqus's interference "
+   "adjustment, which moves the nodes instead)."},
 
   // ------------------------------------------------------------------ time control
   {"time", K::section, N::required, "", "", any, "", "Time control of the explicit integration."},
@@ -237,10 +268,12 @@ constexpr KeyDescriptor schema[] = {
    "Output times, strictly increasing and not past time.end; the step is shortened to land on them."},
   {"output.fields", K::choice_list, N::optional,
    "[\"temperature\", \"displacement\", \"stress\", \"equivalent_plastic_strain\", \"liquid_fraction\"]", "", any,
-   "temperature|displacement|velocity|stress|equivalent_plastic_strain|liquid_fraction|active_law|"
-   "mass_scaling|gap|contact_pressure",
-   "Fields written to HDF5. `gap` (m) and `contact_pressure` (Pa) are nodal, from the [[contact]] surfaces "
-   "(0 away from them)."},
+   "temperature|displacement|velocity|stress|von_mises_stress|principal_stress|equivalent_plastic_strain|"
+   "liquid_fraction|active_law|mass_scaling|gap|contact_pressure|heat_flux|gap_conductance",
+   "Fields written to HDF5 (docs/output.md). `von_mises_stress` and `principal_stress` (three fields "
+   "`principal_stress_1` ≥ `_2` ≥ `_3`) are per cell, Pa. `gap` (m), `contact_pressure` (Pa), `heat_flux` (W/m², "
+   "out of the strand) and `gap_conductance` (W/(m² K)) are nodal, from the [[contact]] surfaces (0 away from "
+   "them)."},
   {"output.probe", K::section_array, N::optional, "", "", any, "",
    "`[[output.probe]]`: values sampled along a line at every output."},
   {"output.probe[].name", K::string, N::required, "", "", any, "", "Unique name (the CSV file name)."},

@@ -7,7 +7,9 @@
 // is lost. Units come from the schema, as comments.
 #include <fmt/format.h>
 
+#include <array>
 #include <cctype>
+#include <filesystem>
 #include <string>
 
 #include "meniscus/input/deck_schema.hpp"
@@ -104,6 +106,11 @@ void write_material(Writer& w, const MaterialConfig& m) {
     return;
   }
   w.line("carbon", num(m.steel.carbon), "material.*.carbon");
+  w.line("manganese", num(m.steel.manganese), "material.*.manganese");
+  w.line("silicon", num(m.steel.silicon), "material.*.silicon");
+  w.line("phosphorus", num(m.steel.phosphorus), "material.*.phosphorus");
+  w.line("sulfur", num(m.steel.sulfur), "material.*.sulfur");
+  w.line("cooling_rate", num(m.steel.cooling_rate), "material.*.cooling_rate");
   w.line("liquid_yield_stress", num(m.steel.liquid_yield_stress), "material.*.liquid_yield_stress");
   w.line("ferrite_switch", num(m.steel.ferrite_switch), "material.*.ferrite_switch");
   tab("ferrite_fraction", m.steel.ferrite_fraction);
@@ -113,14 +120,54 @@ void write_material(Writer& w, const MaterialConfig& m) {
     w.comment("reference_temperature: the solidus");
 }
 
+std::string point(const std::array<double, 3>& p) { return list({p[0], p[1], p[2]}); }
+
+void write_contact(Writer& w, const ContactConfig& c) {
+  w.header("[[contact]]");
+  w.line("group", str(c.group), "contact[].group");
+  std::string mold = "[";
+  for (std::size_t i = 0; i < c.mold.size(); ++i)
+    mold += fmt::format("{}[{}, {}]", i ? ", " : "", num(c.mold[i][0]), num(c.mold[i][1]));
+  w.line("mold", mold + "]", "contact[].mold");
+  if (c.adjust) w.comment("the mold above is the adjusted one (moved out to touch the strand); adjust = true found it");
+  w.line("velocity_x", table(c.velocity_x, "t"), "contact[].velocity_x");
+  w.line("velocity_y", table(c.velocity_y, "t"), "contact[].velocity_y");
+  w.line("taper", num(c.taper), "contact[].taper");
+  w.line("casting_speed", num(c.casting_speed), "contact[].casting_speed");
+  w.line("taper_center", point(c.taper_center), "contact[].taper_center");
+  w.line("friction", num(c.friction), "contact[].friction");
+  w.line("penalty_scale", num(c.penalty_scale), "contact[].penalty_scale");
+  const char* heat = c.heat == ContactHeat::flux ? "flux" : c.heat == ContactHeat::coefficient ? "coefficient" : "gap";
+  w.line("heat_transfer", str(heat), "contact[].heat_transfer");
+  if (c.heat != ContactHeat::flux) w.line("mold_temperature", table(c.mold_temperature, "t"), "contact[].mold_temperature");
+  if (c.heat == ContactHeat::flux) w.line("heat_flux", table(c.heat_flux, "t"), "contact[].heat_flux");
+  if (c.heat == ContactHeat::coefficient)
+    w.line("heat_transfer_coefficient", table(c.heat_transfer_coefficient, "t"), "contact[].heat_transfer_coefficient");
+  if (c.heat == ContactHeat::gap_law) {
+    w.line("critical_gap", num(c.critical_gap), "contact[].critical_gap");
+    if (!c.gas_conductivity.empty())
+      w.line("gas_conductivity", table(c.gas_conductivity, "T"), "contact[].gas_conductivity");
+    else
+      w.comment("gas_conductivity: air at 1 atm (the default)");
+    w.line("contact_resistance", num(c.contact_resistance), "contact[].contact_resistance");
+    w.line("strand_emissivity", num(c.strand_emissivity), "contact[].strand_emissivity");
+    w.line("mold_emissivity", num(c.mold_emissivity), "contact[].mold_emissivity");
+  }
+}
+
 }  // namespace
 
-std::string describe_deck(const Deck& deck) {
+std::string describe_deck(const Deck& deck, const std::filesystem::path& written_to) {
   Writer w;
   w.comment(fmt::format("Resolved deck {} (every default and generated table included)", deck.file.string()));
 
   w.header("[mesh]");
-  w.line("file", str(deck.mesh.file.string()), "mesh.file");
+  // A relative mesh path is relative to the folder the text is written to (the deck's rule).
+  std::filesystem::path mesh_file = deck.mesh.file;
+  if (!written_to.empty())
+    mesh_file = std::filesystem::absolute(mesh_file).lexically_normal().lexically_relative(
+        std::filesystem::absolute(written_to).lexically_normal());
+  w.line("file", str(mesh_file.string()), "mesh.file");
   w.line("scale", num(deck.mesh.scale), "mesh.scale");
   if (!deck.mesh.parameters.empty()) {
     std::string p = "{ ";
@@ -182,6 +229,8 @@ std::string describe_deck(const Deck& deck) {
                        : bc.kind == MechanicalBcKind::velocity   ? "m/s vs s"
                                                                  : "Pa vs s");
   }
+
+  for (const auto& c : deck.contacts) write_contact(w, c);
 
   const TimeControl& t = deck.time;
   w.header("[time]");

@@ -16,9 +16,11 @@
 
 #include "meniscus/core/error.hpp"
 #include "meniscus/input/material_tables.hpp"
+#include "meniscus/input/sanity_checks.hpp"
 #include "toml_reader.hpp"
 
 #include "meniscus/material/steel_properties.hpp"
+#include "meniscus/material/steel_solidification.hpp"
 
 namespace meniscus {
 namespace {
@@ -64,7 +66,8 @@ MaterialConfig read_material(const TomlReader& r, const Section& s, std::string 
   if (steel) {
     r.refuse(s, "yield_stress", "applies to model = \"elastic_plastic\" only (steel has its own laws)");
   } else {
-    for (const char* k : {"grade", "carbon", "liquid_yield_stress", "ferrite_switch", "ferrite_fraction"})
+    for (const char* k : {"grade", "carbon", "manganese", "silicon", "phosphorus", "sulfur", "cooling_rate",
+                          "liquid_yield_stress", "ferrite_switch", "ferrite_fraction"})
       r.refuse(s, k, "applies to model = \"steel\" only");
   }
   if (r.has(s, "specific_heat"))
@@ -84,10 +87,16 @@ MaterialConfig read_material(const TomlReader& r, const Section& s, std::string 
   if (steel && r.has(s, "grade")) {
     const std::string grade = r.string(s, "grade");
     if (!apply_steel_grade(grade, m))
-      r.fail(r.node(s, "grade"), s.child("grade"), fmt::format("unknown steel grade '{}'", grade));
+      r.fail(r.node(s, "grade"), s.child("grade"),
+             fmt::format("unknown steel grade '{}' (grades: {})", grade, steel_grade_names()));
   }
   if (steel) {
     if (r.has(s, "carbon")) m.steel.carbon = r.real(s, "carbon");
+    if (r.has(s, "manganese")) m.steel.manganese = r.real(s, "manganese");
+    if (r.has(s, "silicon")) m.steel.silicon = r.real(s, "silicon");
+    if (r.has(s, "phosphorus")) m.steel.phosphorus = r.real(s, "phosphorus");
+    if (r.has(s, "sulfur")) m.steel.sulfur = r.real(s, "sulfur");
+    if (r.has(s, "cooling_rate")) m.steel.cooling_rate = r.real(s, "cooling_rate");
     if (r.has(s, "liquid_yield_stress")) m.steel.liquid_yield_stress = r.real(s, "liquid_yield_stress");
     if (r.has(s, "ferrite_switch")) m.steel.ferrite_switch = r.real(s, "ferrite_switch");
     if (auto t = r.optional_table(s, "ferrite_fraction")) m.steel.ferrite_fraction = *t;
@@ -102,14 +111,25 @@ MaterialConfig read_material(const TomlReader& r, const Section& s, std::string 
   if (r.has(s, "solidus") && r.has(s, "liquidus") && !(th.liquidus > th.solidus))
     r.fail(r.node(s, "liquidus"), s.child("liquidus"),
            fmt::format("must be greater than the solidus (got {} °C, solidus {} °C)", th.liquidus, th.solidus));
+  if (steel) {
+    // What neither the deck nor the grade gives follows from the composition (Won & Thomas 2001).
+    const SteelComposition c{m.steel.carbon, m.steel.manganese, m.steel.silicon, m.steel.phosphorus, m.steel.sulfur};
+    if (!(th.liquidus > 0.0)) th.liquidus = won_thomas_liquidus(c);
+    if (!(th.solidus > 0.0)) {
+      try {
+        th.solidus = won_thomas_solidus(c, m.steel.cooling_rate);
+      } catch (const std::invalid_argument&) {
+        r.fail(r.node(s, "carbon"), s.child("carbon"),
+               fmt::format("the composition ({} %C) is outside the range of the computed solidus; give solidus",
+                           m.steel.carbon));
+      }
+    }
+  }
   if (steel && !(th.liquidus > th.solidus)) {
-    if (!r.has(s, "grade"))
-      for (const char* k : {"solidus", "liquidus"})
-        if (!r.has(s, k)) r.fail_missing(s, k, "model = \"steel\" needs solidus and liquidus, or a grade");
     const char* k = r.has(s, "liquidus") ? "liquidus" : "solidus";
     r.fail(r.node(s, k), s.child(k),
-           fmt::format("the liquidus must be above the solidus (solidus {} °C, liquidus {} °C with the grade)",
-                       th.solidus, th.liquidus));
+           fmt::format("the liquidus must be above the solidus (solidus {} °C, liquidus {} °C{})", th.solidus,
+                       th.liquidus, r.has(s, "grade") ? " with the grade" : ", the other computed from the composition"));
   }
   if (auto t = r.optional_table(s, "conductivity")) th.conductivity = *t;
   if (auto t = r.optional_table(s, "enthalpy")) {
@@ -178,6 +198,9 @@ ThermalBc read_thermal_bc(const TomlReader& r, const Section& s) {
     for (const char* k : {"h", "ambient"}) r.refuse(s, k, "only applies to type = \"convection\"");
     if (!r.has(s, "value")) r.fail_missing(s, "value", fmt::format("type = \"{}\"", type));
     bc.value = r.table(s, "value");
+    if (bc.kind == ThermalBcKind::temperature && bc.value.min_value() < -273.15)
+      r.fail(r.node(s, "value"), s.child("value"),
+             fmt::format("{} °C is below absolute zero (-273.15 °C)", bc.value.min_value()));
   }
   return bc;
 }
@@ -218,6 +241,26 @@ ContactConfig read_contact(const TomlReader& r, const Section& s) {
   c.contact_resistance = r.real(s, "contact_resistance");
   c.strand_emissivity = r.real(s, "strand_emissivity");
   c.mold_emissivity = r.real(s, "mold_emissivity");
+  const std::string heat = r.choice(s, "heat_transfer");
+  c.heat = heat == "flux" ? ContactHeat::flux : heat == "coefficient" ? ContactHeat::coefficient : ContactHeat::gap_law;
+  if (c.heat != ContactHeat::gap_law)
+    for (const char* k : {"critical_gap", "gas_conductivity", "contact_resistance", "strand_emissivity", "mold_emissivity"})
+      r.refuse(s, k, fmt::format("belongs to the gap law; heat_transfer = \"{}\" replaces it", heat));
+  if (c.heat == ContactHeat::flux)
+    r.refuse(s, "mold_temperature", "does not apply to heat_transfer = \"flux\" (the flux is prescribed)");
+  if (c.heat != ContactHeat::flux) r.refuse(s, "heat_flux", "only applies to heat_transfer = \"flux\"");
+  if (c.heat != ContactHeat::coefficient)
+    r.refuse(s, "heat_transfer_coefficient", "only applies to heat_transfer = \"coefficient\"");
+  if (c.heat == ContactHeat::flux) {
+    if (!r.has(s, "heat_flux")) r.fail_missing(s, "heat_flux", "heat_transfer = \"flux\"");
+    c.heat_flux = r.table(s, "heat_flux");
+  }
+  if (c.heat == ContactHeat::coefficient) {
+    if (!r.has(s, "heat_transfer_coefficient"))
+      r.fail_missing(s, "heat_transfer_coefficient", "heat_transfer = \"coefficient\"");
+    c.heat_transfer_coefficient = r.table(s, "heat_transfer_coefficient");
+  }
+  c.adjust = r.boolean(s, "adjust");
   return c;
 }
 
@@ -295,15 +338,27 @@ ParallelConfig read_parallel(const TomlReader& r, const Section& root) {
   return p;
 }
 
-OutputConfig read_output(const TomlReader& r, const Section& root, double end_time) {
+/// `end_overridden`: time.end came from --set, so output times past it are dropped (with a note) rather than
+/// refused: `--set time.end=3` alone makes a short run of any deck.
+OutputConfig read_output(const TomlReader& r, const Section& root, double end_time, bool end_overridden,
+                         std::vector<std::string>& notes) {
   const Section s = r.section(root, "output");
   OutputConfig o;
   o.interval = r.real(s, "interval");
   o.times = r.real_list(s, "times");
+  std::string dropped;
   for (std::size_t i = 0; i < o.times.size(); ++i)
-    if (o.times[i] > end_time)
-      r.fail(&(*r.node(s, "times")->as_array())[i], fmt::format("{}[{}]", s.child("times"), i),
-             fmt::format("is after time.end = {} s (got {} s)", end_time, o.times[i]));
+    if (o.times[i] > end_time) {
+      if (!end_overridden)
+        r.fail(&(*r.node(s, "times")->as_array())[i], fmt::format("{}[{}]", s.child("times"), i),
+               fmt::format("is after time.end = {} s (got {} s)", end_time, o.times[i]));
+      dropped += fmt::format("{}{}", dropped.empty() ? "" : ", ", o.times[i]);
+    }
+  if (!dropped.empty()) {
+    std::erase_if(o.times, [end_time](double t) { return t > end_time; });
+    notes.push_back(fmt::format("{}: output times after time.end = {} s dropped: {} s", r.where(r.node(s, "times")),
+                                end_time, dropped));
+  }
   o.fields = r.choice_list(s, "fields");
   for (const Section& p : r.section_array(s, "probe")) {
     ProbeConfig c;
@@ -340,6 +395,7 @@ Deck parse_deck(const std::filesystem::path& file, const std::vector<std::string
 
   Deck deck;
   deck.file = file;
+  deck.sources = input_detail::map_sources(root, r);
   deck.mesh = read_mesh(r, top, file.parent_path());
 
   // Materials, in the (sorted) order of the TOML table.
@@ -370,7 +426,10 @@ Deck parse_deck(const std::filesystem::path& file, const std::vector<std::string
     deck.mechanical_bcs.push_back(read_mechanical_bc(r, s));
   for (const Section& s : r.section_array(top, "contact")) deck.contacts.push_back(read_contact(r, s));
   deck.time = read_time(r, top);
-  deck.output = read_output(r, top, deck.time.end_time);
+  const toml::node* end_node = r.node(r.section(top, "time"), "end");
+  const bool end_overridden = end_node && end_node->source().path &&
+                              end_node->source().path->starts_with(input_detail::override_source_prefix);
+  deck.output = read_output(r, top, deck.time.end_time, end_overridden, deck.notes);
   deck.parallel = read_parallel(r, top);
 
   // The temperature range every generated table must cover: 0 to 2000 °C widened to every temperature the deck
@@ -387,6 +446,7 @@ Deck parse_deck(const std::filesystem::path& file, const std::vector<std::string
   }
   t_lo -= 100.0, t_hi += 100.0;
   for (std::size_t i = 0; i < deck.materials.size(); ++i) finish_material(deck.materials[i], pending[i], t_lo, t_hi);
+  deck.warnings = check_deck_sanity(deck);
   return deck;
 }
 

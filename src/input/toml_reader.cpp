@@ -43,6 +43,9 @@ std::string must_be(const Range& r) {
   return fmt::format("must be {}{}", interval ? "in " : "", r.str());
 }
 
+/// Temperatures are in °C: none can be below absolute zero (a deck in Kelvin with a sign error, or a typo).
+constexpr double absolute_zero = -273.15;
+
 bool is_array_of_tables(const toml::node& n) {
   const auto* a = n.as_array();
   if (!a) return false;
@@ -170,6 +173,8 @@ double TomlReader::as_real(const toml::node& n, const std::string& key, const Ke
   const double v = number(n);
   if (!std::isfinite(v)) fail(&n, key, fmt::format("must be finite (got {})", v));
   if (!d.range.contains(v)) fail(&n, key, fmt::format("{} (got {})", must_be(d.range), v));
+  if (d.unit == "°C" && v < absolute_zero)
+    fail(&n, key, fmt::format("{} °C is below absolute zero ({} °C)", v, absolute_zero));
   return v;
 }
 
@@ -214,6 +219,14 @@ Table1D TomlReader::as_table(const toml::node& n, const std::string& key, const 
       fail(&(*xn->as_array())[i], xkey,
            fmt::format("must be strictly increasing ({}[{}] = {} after {}[{}] = {})", xname, i, x[i], xname, i - 1,
                        x[i - 1]));
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (xname == "T" && x[i] < absolute_zero)
+      fail(&(*xn->as_array())[i], fmt::format("{}[{}]", xkey, i),
+           fmt::format("{} °C is below absolute zero ({} °C)", x[i], absolute_zero));
+    if (d.unit == "°C" && y[i] < absolute_zero)
+      fail(&(*yn->as_array())[i], fmt::format("{}.value[{}]", key, i),
+           fmt::format("{} °C is below absolute zero ({} °C)", y[i], absolute_zero));
+  }
   return Table1D(std::move(x), std::move(y));
 }
 

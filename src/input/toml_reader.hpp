@@ -91,6 +91,9 @@ class TomlReader {
 /// Applies "key.path=value" overrides to the tree (see parse_deck.hpp). Throws InputError naming the argument.
 void apply_overrides(toml::table& root, const std::vector<std::string>& overrides, const TomlReader& reader);
 
+/// Where every key of the tree was given (source_map.cpp), by concrete key path.
+SourceMap map_sources(const toml::table& root, const TomlReader& reader);
+
 /// "a string", "an integer", ... for "expected X, got Y" messages.
 std::string_view describe_type(const toml::node& n);
 

@@ -42,9 +42,14 @@ class Handle {
   hid_t id_;
 };
 
+void write_string_attribute(hid_t loc, const char* name, const std::vector<std::string>& values);
+
 /// Creates dataset `name` of global_rows × components (1-D when components == 1) and writes this rank's rows.
+/// `center` ("node" | "cell"), if given, is stored as the dataset's attribute of that name (a continued file
+/// reads it back; the row count alone is ambiguous when a mesh has as many nodes as cells).
 void write_rows(hid_t loc, const std::string& name, hid_t file_type, hid_t mem_type, const void* data,
-                std::int64_t global_rows, const RowRange& rows, int components, hid_t transfer) {
+                std::int64_t global_rows, const RowRange& rows, int components, hid_t transfer,
+                const char* center = nullptr) {
   const int rank = components == 1 ? 1 : 2;
   const hsize_t dims[2] = {static_cast<hsize_t>(global_rows), static_cast<hsize_t>(components)};
   const Handle file_space(check(H5Screate_simple(rank, dims, nullptr), "H5Screate_simple"));
@@ -61,6 +66,7 @@ void write_rows(hid_t loc, const std::string& name, hid_t file_type, hid_t mem_t
   }
   static const double dummy = 0.0;  // HDF5 wants a non-null buffer even for an empty selection
   check_status(H5Dwrite(dataset, mem_type, mem_space, file_space, transfer, data ? data : &dummy), name.c_str());
+  if (center) write_string_attribute(dataset, "center", {center});
 }
 
 void write_scalar_attribute(hid_t loc, const char* name, double value) {
@@ -105,7 +111,7 @@ void check_fields(std::span<const FieldView> fields, std::int64_t rows, std::int
 }  // namespace
 
 ResultsWriter::ResultsWriter(const std::filesystem::path& dir, const Mesh& mesh, const Communicator& comm,
-                             const OutputPartition& partition)
+                             const OutputPartition& partition, double continue_after)
     : dir_(dir), comm_(comm), kind_(mesh.kind), local_nodes_(mesh.num_nodes()), local_cells_(mesh.num_cells()) {
   nodes_ = resolve(partition.nodes, mesh.num_nodes(), comm_);
   cells_ = resolve(partition.cells, mesh.num_cells(), comm_);
@@ -131,6 +137,14 @@ ResultsWriter::ResultsWriter(const std::filesystem::path& dir, const Mesh& mesh,
   const Handle fapl(check(H5Pcreate(H5P_FILE_ACCESS), "H5Pcreate"));
   check_status(H5Pset_fapl_mpio(fapl, comm_.raw(), MPI_INFO_NULL), "H5Pset_fapl_mpio");
   const std::string path = (dir_ / "results.h5").string();
+  if (continue_after >= 0.0 && std::filesystem::exists(path)) {
+    file_ = H5Fopen(path.c_str(), H5F_ACC_RDWR, fapl);
+    if (file_ < 0) throw std::runtime_error(fmt::format("HDF5: cannot open {} to continue it", path));
+    transfer_ = check(H5Pcreate(H5P_DATASET_XFER), "H5Pcreate");
+    check_status(H5Pset_dxpl_mpio(transfer_, H5FD_MPIO_COLLECTIVE), "H5Pset_dxpl_mpio");
+    continue_existing(continue_after);
+    return;
+  }
   file_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
   if (file_ < 0) throw std::runtime_error(fmt::format("HDF5: cannot create {}", path));
   transfer_ = check(H5Pcreate(H5P_DATASET_XFER), "H5Pcreate");
@@ -208,16 +222,28 @@ void ResultsWriter::write_step(double time, std::span<const FieldView> node_fiel
     const bool whole = static_cast<std::int64_t>(f.values.size()) != slab_rows * f.components;
     return f.values.data() + (whole ? offset * f.components : 0);
   };
-  for (const auto& f : node_fields) {
-    write_rows(g, std::string(f.name), H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, first_value(f, nodes_.count, node_offset_),
-               global_nodes_, nodes_, f.components, transfer_);
-    step.fields.push_back({std::string(f.name), f.components, false});
-  }
-  for (const auto& f : cell_fields) {
-    write_rows(g, std::string(f.name), H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, first_value(f, cells_.count, cell_offset_),
-               global_cells_, cells_, f.components, transfer_);
-    step.fields.push_back({std::string(f.name), f.components, true});
-  }
+  // A 6-component field is also written as six 1-D datasets <name>_xx … <name>_xy (field_view.hpp), which every
+  // XDMF reader takes as scalars: ParaView's Xdmf3 readers skip HyperSlab items, meshio cannot read them, and a
+  // 6-component attribute would be labelled XX YY ZZ XY YZ XZ, not in our Voigt order.
+  std::vector<double> column;
+  auto write_field = [&](const FieldView& f, bool on_cells) {
+    const std::int64_t rows = on_cells ? cells_.count : nodes_.count, global = on_cells ? global_cells_ : global_nodes_;
+    const RowRange& range = on_cells ? cells_ : nodes_;
+    const char* center = on_cells ? "cell" : "node";
+    const double* first = first_value(f, rows, on_cells ? cell_offset_ : node_offset_);
+    write_rows(g, std::string(f.name), H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, first, global, range, f.components, transfer_,
+               center);
+    step.fields.push_back({std::string(f.name), f.components, on_cells});
+    if (f.components != 6) return;
+    const std::vector<std::string> names = component_names(f.name, 6);
+    for (int c = 0; c < 6; ++c) {
+      column.resize(static_cast<std::size_t>(std::max<std::int64_t>(rows, 0)));
+      for (std::int64_t r = 0; r < rows; ++r) column[static_cast<std::size_t>(r)] = first[r * 6 + c];
+      write_rows(g, names[c], H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, column.data(), global, range, 1, transfer_, center);
+    }
+  };
+  for (const auto& f : node_fields) write_field(f, false);
+  for (const auto& f : cell_fields) write_field(f, true);
   check_status(H5Fflush(file_, H5F_SCOPE_GLOBAL), "H5Fflush");
   steps_.push_back(std::move(step));
   write_xdmf();
@@ -233,7 +259,8 @@ void ResultsWriter::close() {
 }
 
 void ResultsWriter::write_xdmf() const {
-  if (!comm_.is_root()) return;
+  // An index without steps is never written: ParaView's legacy XDMF reader crashes on an empty collection.
+  if (!comm_.is_root() || steps_.empty()) return;
   XdmfMesh mesh{"results.h5", kind_, global_nodes_, global_cells_};
   write_xdmf_file(dir_ / "results.xdmf", mesh, steps_);
 }

@@ -23,16 +23,11 @@ void write_attribute(std::ostream& out, const XdmfMesh& m, const std::string& gr
   const std::int64_t rows = f.on_cells ? m.cells : m.nodes;
   const std::string path = group + "/" + f.name;
   constexpr const char* indent = "        ";
-  if (f.components == 6) {  // one Scalar per Voigt component, cut out of the rows × 6 dataset
-    const char* names[] = {"xx", "yy", "zz", "yz", "xz", "xy"};
-    for (int c = 0; c < 6; ++c) {
-      out << indent
-          << fmt::format(R"(<Attribute Name="{}_{}" AttributeType="Scalar" Center="{}">)", f.name, names[c], center)
-          << "\n" << indent << fmt::format(R"(  <DataItem ItemType="HyperSlab" Dimensions="{} 1" Type="HyperSlab">)", rows)
-          << "\n" << indent << fmt::format(R"(    <DataItem Dimensions="3 2" Format="XML">0 {} 1 1 {} 1</DataItem>)", c, rows)
-          << "\n" << indent << "    " << hdf_item(m, rows, 6, "Float", 8, path) << "\n"
-          << indent << "  </DataItem>\n" << indent << "</Attribute>\n";
-    }
+  if (f.components == 6) {  // one Scalar per Voigt component, each its own 1-D dataset (results_writer.cpp)
+    for (const std::string& name : component_names(f.name, 6))
+      out << indent << fmt::format(R"(<Attribute Name="{}" AttributeType="Scalar" Center="{}">)", name, center)
+          << "\n" << indent << "  " << hdf_item(m, rows, 1, "Float", 8, group + "/" + name) << "\n"
+          << indent << "</Attribute>\n";
     return;
   }
   const char* type = f.components == 1 ? "Scalar" : f.components == 3 ? "Vector" : "Matrix";

@@ -93,19 +93,6 @@ double steel_thermal_strain(double t, double reference, const PhaseModel& m) {
   return std::cbrt(rho_ref / rho_t) - 1.0;
 }
 
-bool apply_steel_grade(std::string_view grade, MaterialConfig& m) {
-  if (grade == "paper_0.27C") {
-    m.model = MaterialModel::steel;
-    m.steel.carbon = 0.27;
-    m.thermal.liquidus = 1500.7;
-    m.thermal.solidus = 1411.79;
-    m.thermal.density = steel_density_default;
-    m.thermal.latent_heat = steel_latent_heat;
-    return true;
-  }
-  return false;
-}
-
 void resolve_steel_tables(MaterialConfig& m) {
   const double ts = m.thermal.solidus;
   const double tl = m.thermal.liquidus;

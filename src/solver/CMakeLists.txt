@@ -8,9 +8,14 @@ add_library(meniscus_solver STATIC
   checkpoint.cpp
   rebalance.cpp
   load_case.cpp
+  preflight.cpp
+  progress.cpp
+  run_folder.cpp
+  checkpoint_identity.cpp
   ../thermal/heat_conduction.cpp
   ../mechanics/internal_force.cpp
-  ../mechanics/mass_scaling.cpp)
+  ../mechanics/mass_scaling.cpp
+  ../mechanics/stress_measures.cpp)
 target_include_directories(meniscus_solver PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(meniscus_solver PUBLIC meniscus_contact meniscus_element meniscus_material meniscus_io meniscus_mesh meniscus_input meniscus_parallel
                       meniscus_core PRIVATE meniscus_warnings)

@@ -9,12 +9,13 @@
 
 #include "meniscus/core/error.hpp"
 #include "meniscus/parallel/distribution.hpp"
+#include "meniscus/solver/checkpoint_identity.hpp"
 #include "meniscus/solver/simulation.hpp"
 
 namespace meniscus {
 namespace {
 
-constexpr char magic[8] = {'M', 'N', 'S', 'C', 'K', 'P', 'T', '4'};
+constexpr char magic[8] = {'M', 'N', 'S', 'C', 'K', 'P', 'T', '5'};
 constexpr int node_row = 15;  // u v a f (3 each), mass, T, H
 constexpr int cell_row = 10;  // stress (6), λ, μ, scaled density, liquid
 
@@ -131,6 +132,8 @@ void Simulation::write_checkpoint(const std::filesystem::path& file) const {
         std::ofstream os(tmp, std::ios::binary);
         if (!os) throw InputError("cannot write checkpoint " + tmp.string());
         os.write(magic, sizeof magic);
+        const std::string identity = checkpoint_identity(deck_, mesh_, run_id_).serialize();
+        put_bytes(os, std::vector<char>(identity.begin(), identity.end()));
         put(os, sc);
         const std::uint64_t nt = tie_force_.size();
         put(os, nt);
@@ -160,6 +163,15 @@ void Simulation::read_checkpoint(const std::filesystem::path& file) {
   if (head[7] != magic[7])
     throw InputError(file.string() + ": checkpoint format " + std::string(1, head[7]) + " of another Meniscus version (this one reads format " +
                      std::string(1, magic[7]) + "); rerun from the start or restart with that version");
+  // The mesh and the model part of the deck must be those the checkpoint was written with (checkpoint_identity.hpp).
+  std::uint64_t identity_size = 0;
+  in.get(identity_size);
+  if (identity_size > (1u << 30)) throw InputError(file.string() + ": not a Meniscus checkpoint (corrupt header)");
+  const std::vector<char> identity_text = in.bytes_of(identity_size);
+  const CheckpointIdentity saved = CheckpointIdentity::parse(std::string(identity_text.begin(), identity_text.end()));
+  const std::string mismatch = describe_mismatch(saved, checkpoint_identity(deck_, mesh_, saved.run_id));
+  if (!mismatch.empty()) throw InputError(file.string() + ": does not match this run: " + mismatch);
+  run_id_ = saved.run_id;
   Model& m = model_;
   Scalars sc;
   in.get(sc);

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "meniscus/solver/load_case.hpp"
 
+#include "meniscus/contact/mold_placement.hpp"
 #include "meniscus/core/error.hpp"
+#include "meniscus/input/sanity_checks.hpp"
 #include "meniscus/input/parse_deck.hpp"
 #include "meniscus/mesh/gmsh_reader.hpp"
 #include "meniscus/mesh/mesh_checks.hpp"
@@ -21,6 +23,8 @@ Case load_case(const std::filesystem::path& deck_file, const std::vector<std::st
   }
   check_cells(c.mesh);
   validate_deck_against_mesh(c.deck, c.mesh);
+  for (std::string& w : check_mesh_sanity(c.deck, c.mesh)) c.deck.warnings.push_back(std::move(w));
+  for (std::string& w : check_mold_placement(c.deck, c.mesh)) c.deck.warnings.push_back(std::move(w));
   return c;
 }
 

@@ -9,12 +9,17 @@
 #include <cstdio>
 #include <fstream>
 #include <optional>
+#include <string_view>
 
 #include <fmt/format.h>
 
 #include "meniscus/core/error.hpp"
 #include "meniscus/io/line_probe.hpp"
 #include "meniscus/io/results_writer.hpp"
+#include "meniscus/io/shell_fronts.hpp"
+#include "meniscus/mechanics/stress_measures.hpp"
+#include "meniscus/solver/progress.hpp"
+#include "meniscus/solver/run_folder.hpp"
 #include "meniscus/solver/simulation.hpp"
 
 namespace meniscus {
@@ -42,6 +47,8 @@ std::vector<double> output_times(const OutputConfig& out, double end) {
           t.end());
   return t;
 }
+
+constexpr const char* principal_names[] = {"principal_stress_1", "principal_stress_2", "principal_stress_3"};
 
 bool wants(const OutputConfig& out, std::string_view name) {
   return std::find(out.fields.begin(), out.fields.end(), name) != out.fields.end();
@@ -74,6 +81,14 @@ struct OutputFields {
     if (wants(out, "displacement")) add("displacement", m.u, 3, false);
     if (wants(out, "velocity")) add("velocity", m.v, 3, false);
     if (wants(out, "stress")) add("stress", sim.cell_stress(), 6, true);
+    if (wants(out, "von_mises_stress") || wants(out, "principal_stress")) {
+      std::vector<double> vm;
+      std::array<std::vector<double>, 3> principal;
+      stress_measures(sim.cell_stress(), vm, principal);
+      if (wants(out, "von_mises_stress")) add("von_mises_stress", vm, 1, true);
+      if (wants(out, "principal_stress"))
+        for (int k = 0; k < 3; ++k) add(principal_names[k], principal[k], 1, true);
+    }
     std::vector<double> e, l;
     gather_point_outputs(m, e, l);
     if (wants(out, "equivalent_plastic_strain")) add("equivalent_plastic_strain", e, 1, true);
@@ -89,6 +104,15 @@ struct OutputFields {
       if (wants(out, "gap")) add("gap", g, 1, false);
       if (wants(out, "contact_pressure")) add("contact_pressure", p, 1, false);
     }
+    if (wants(out, "heat_flux") || wants(out, "gap_conductance")) {
+      std::vector<double> q(m.num_nodes, 0.0), h(m.num_nodes, 0.0), cq, ch;
+      for (const MoldContact& c : sim.contacts()) {
+        c.surface_heat(m, sim.time(), cq, ch);
+        for (std::size_t k = 0; k < c.nodes().size(); ++k) q[c.nodes()[k]] = cq[k], h[c.nodes()[k]] = ch[k];
+      }
+      if (wants(out, "heat_flux")) add("heat_flux", q, 1, false);
+      if (wants(out, "gap_conductance")) add("gap_conductance", h, 1, false);
+    }
     if (wants(out, "mass_scaling")) {
       std::vector<double> ms(m.num_cells, 1.0);
       for (const Block& b : m.blocks)
@@ -103,22 +127,38 @@ struct OutputFields {
   }
 };
 
+/// JSON string literals, comma-separated: "a", "b \"c\"".
+std::string quoted_list(const std::vector<std::string>& items) {
+  std::string out;
+  for (const std::string& item : items) {
+    out += out.empty() ? "\n    \"" : ",\n    \"";
+    for (char c : item) {
+      if (c == '"' || c == '\\') out += '\\';
+      if (static_cast<unsigned char>(c) >= 0x20) out += c;
+    }
+    out += '"';
+  }
+  return out.empty() ? out : out + "\n  ";
+}
+
 }  // namespace
 
 std::string RunSummary::to_json() const {
   return fmt::format(
       "{{\n"
       "  \"status\": \"{}\",\n"
+      "  \"run_id\": \"{}\",\n"
       "  \"steps\": {},\n  \"thermal_substeps\": {},\n  \"end_time\": {:.17g},\n  \"wall_s\": {:.6g},\n"
       "  \"elements\": {},\n  \"nodes\": {},\n  \"dofs\": {},\n  \"ranks\": {},\n"
       "  \"ns_per_element_step\": {:.6g},\n  \"peak_rss_mb\": {:.6g},\n"
       "  \"max_kinetic_to_strain_energy_ratio\": {:.6g},\n  \"max_added_mass_ratio\": {:.6g},\n"
       "  \"energy\": {{\n    \"kinetic_J\": {:.9g},\n    \"strain_J\": {:.9g},\n    \"hourglass_J\": {:.9g},\n"
-      "    \"plastic_work_J\": {:.9g},\n    \"boundary_heat_J\": {:.9g},\n    \"stored_enthalpy_change_J\": {:.9g}\n  }}\n"
+      "    \"plastic_work_J\": {:.9g},\n    \"boundary_heat_J\": {:.9g},\n    \"stored_enthalpy_change_J\": {:.9g}\n  }},\n"
+      "  \"warnings\": [{}]\n"
       "}}\n",
-      status, steps, thermal_substeps, end_time, wall_s, elements, nodes, dofs, ranks, ns_per_element_step,
+      status, run_id, steps, thermal_substeps, end_time, wall_s, elements, nodes, dofs, ranks, ns_per_element_step,
       peak_rss_mb, energy.max_ke_se_ratio, energy.max_added_mass_ratio, energy.kinetic, energy.strain,
-      energy.hourglass, energy.plastic_work, energy.boundary_heat, energy.stored_enthalpy_change);
+      energy.hourglass, energy.plastic_work, energy.boundary_heat, energy.stored_enthalpy_change, quoted_list(warnings));
 }
 
 RunSummary Simulation::run(const RunOptions& opt) {
@@ -126,11 +166,29 @@ RunSummary Simulation::run(const RunOptions& opt) {
   const bool root = comm_.is_root();
   const TimeControl& tc = deck_.time;
   initialize();
-  if (!opt.restart_dir.empty()) {
-    read_checkpoint(opt.restart_dir / "checkpoint.bin");
+  const bool restarting = !opt.restart_dir.empty();
+  // A restart in its own folder continues that folder's results.h5 and probe files (run_folder.hpp).
+  const bool continuing = restarting && !opt.output_dir.empty() && std::filesystem::exists(opt.output_dir) &&
+                          std::filesystem::equivalent(opt.restart_dir, opt.output_dir);
+  if (restarting) {
+    const std::filesystem::path checkpoint = opt.restart_dir / "checkpoint.bin";
+    read_checkpoint(checkpoint);  // refuses another mesh or model, naming what differs
+    // A checkpoint older than the folder's last run (a reused folder) belongs to other results.
+    const std::string folder_run = summary_run_id(opt.restart_dir);
+    if (!folder_run.empty() && folder_run != run_id_)
+      throw InputError(fmt::format(
+          "{}: is stale: it was written by run {}, but {} holds the results of a later run {} (summary.json) that "
+          "wrote no checkpoint; rerun, or restart from a folder whose last run wrote its checkpoint",
+          checkpoint.string(), run_id_, opt.restart_dir.string(), folder_run));
+    if (tc.end_time <= time_ * (1.0 + 1e-12))
+      throw InputError(fmt::format("{}: time.end = {} s is not after the checkpoint time {} s of {}: nothing to run",
+                                   deck_.sources.at("time.end").str(), tc.end_time, time_, checkpoint.string()));
     if (opt.stop_time > 0.0 && opt.stop_time <= time_)
       throw InputError("--stop-time " + std::to_string(opt.stop_time) + " s is not after the checkpoint time " +
                        std::to_string(time_) + " s of " + opt.restart_dir.string());
+  } else {
+    check_before_first_step();  // probes and a fixed step, before any file exists
+    run_id_ = comm_.broadcast_from_lowest(comm_.is_root(), comm_.is_root() ? new_run_id() : std::string());
   }
   // Partition weights from the state: a restart repartitions at once, a rebalance interval every so often
   // (both only when partitioned, with an output directory to move the state through).
@@ -163,23 +221,48 @@ RunSummary Simulation::run(const RunOptions& opt) {
 
   std::optional<ResultsWriter> writer;
   std::optional<LineProbes> probes;
+  std::optional<ShellFronts> fronts;
+  int output_index = 0;
   if (!opt.output_dir.empty()) {
+    if (!deck_.output.probes.empty()) {
+      probes.emplace(mesh_, deck_.output.probes);
+      fronts.emplace(*probes, mesh_, deck_);
+    }
     // Each rank writes its block of rows of the global mesh and of every field (no gather to rank 0).
     plan_output();
     const RowBlock n = output_node_block(), c = output_cell_block();
     writer.emplace(opt.output_dir, mesh_, comm_,
-                   OutputPartition{{n.first, n.count}, {c.first, c.count}, {}, /*mesh_is_global=*/true});
-    if (!deck_.output.probes.empty()) probes.emplace(mesh_, deck_.output.probes);
+                   OutputPartition{{n.first, n.count}, {c.first, c.count}, {}, /*mesh_is_global=*/true},
+                   continuing ? time_ : -1.0);
+    output_index = writer->num_steps();
+    if (root) {
+      trim_probe_files(opt.output_dir, output_index, time_);  // a reused folder, or the steps after a restart
+      write_resolved_deck(deck_, opt.output_dir);
+      write_running_summary(opt.output_dir, run_id_);
+    }
   }
   OutputFields fields;
-  int output_index = 0;
+  double last_output_time = -1.0;
   auto write_output = [&]() {
     if (!writer) return;
     fields.collect(*this, deck_.output, probes.has_value());
     writer->write_step(time_, fields.nodes, fields.cells);
-    if (probes && root) probes->write(opt.output_dir, output_index, time_, fields.probe_nodes, fields.probe_cells);
+    if (probes) {
+      // The fronts need the whole temperature on rank 0: the probes' copy, or a gather (collective) of its own.
+      std::vector<double> whole_t;
+      if (!wants(deck_.output, "temperature")) whole_t = gather_node_field(model_.T, 1);
+      if (root) {
+        probes->write(opt.output_dir, output_index, time_, fields.probe_nodes, fields.probe_cells);
+        FieldView t{"temperature", 1, whole_t};
+        for (const FieldView& f : fields.probe_nodes)
+          if (f.name == "temperature") t = f;
+        fronts->write(opt.output_dir, time_, t);
+      }
+    }
+    last_output_time = time_;
     ++output_index;
   };
+  if (!restarting) write_output();  // the initial state: every run's results start at t = 0
   // "The last good state" for a failure, refreshed every 100 steps: only the fields the output reads change
   // during a run (geometry and boundary data do not), so only those are copied.
   struct Snapshot {
@@ -204,7 +287,7 @@ RunSummary Simulation::run(const RunOptions& opt) {
   const auto wall0 = clock::now();
   auto last_progress = wall0;
   const long steps0 = steps_;
-  const double t0 = time_;
+  long last_progress_steps = steps_;
   double next_checkpoint = tc.checkpoint_every > 0.0 ? (std::floor(time_ / tc.checkpoint_every) + 1.0) * tc.checkpoint_every : 1e300;
   bool warned_ratio = false;
   auto fill = [&](double wall) {
@@ -220,6 +303,8 @@ RunSummary Simulation::run(const RunOptions& opt) {
     sum.ns_per_element_step = run_steps > 0 ? wall * 1e9 / (static_cast<double>(run_steps) * sum.elements) : 0.0;
     sum.peak_rss_mb = comm_.max(peak_rss_mb());  // per rank: the largest
     sum.energy = energy_;
+    sum.run_id = run_id_;
+    sum.warnings = opt.warnings;
   };
   try {
     while (next_out < outs.size() && (stopping_early ? time_ < end : time_ < end * (1.0 - 1e-14))) {
@@ -270,9 +355,11 @@ RunSummary Simulation::run(const RunOptions& opt) {
         const auto now = clock::now();
         const double since = std::chrono::duration<double>(now - last_progress).count();
         if (since >= tc.progress_interval) {
+          // Time to go: the steps left at the step schedule, at the wall time per step since the last line.
+          const double per_step = steps_ > last_progress_steps ? since / static_cast<double>(steps_ - last_progress_steps) : 0.0;
+          const double eta = remaining_steps(tc, time_, end, dt_nominal_) * per_step;
           last_progress = now;
-          const double el = std::chrono::duration<double>(now - wall0).count();
-          const double eta = time_ > t0 ? el * (end - time_) / (time_ - t0) : 0.0;
+          last_progress_steps = steps_;
           const double se = energy_.strain + energy_.plastic_work;
           std::printf("  t %-10.5g s (%5.1f%%)  step %-9ld dt %.3e s [%s]  KE/SE %.2e  added mass %.3g  ETA %.0f s\n",
                       time_, 100.0 * time_ / end, steps_, dt_prev_, dt_control_.c_str(),
@@ -288,7 +375,7 @@ RunSummary Simulation::run(const RunOptions& opt) {
       snapshot.swap_with(model_);
       const double t_fail = time_;
       time_ = snapshot_time;
-      write_output();
+      if (snapshot_time != last_output_time) write_output();
       writer->close();
       time_ = t_fail;
       snapshot.swap_with(model_);
@@ -303,7 +390,8 @@ RunSummary Simulation::run(const RunOptions& opt) {
   }
   std::signal(SIGINT, previous_handler);
   fill(std::chrono::duration<double>(clock::now() - wall0).count());
-  if (sum.interrupted) write_output();
+  // An interrupted or stopped run ends with a frame of the state it stops in (the one its checkpoint holds).
+  if ((sum.interrupted || stopping_early) && time_ != last_output_time) write_output();
   if (!sum.interrupted && stopping_early) sum.status = "stopped";  // at --stop-time, with a checkpoint
   if (!opt.output_dir.empty() && (sum.interrupted || opt.stop_time > 0.0 || tc.checkpoint_every > 0.0))
     write_checkpoint(opt.output_dir / "checkpoint.bin");

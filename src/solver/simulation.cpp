@@ -147,16 +147,7 @@ double Simulation::choose_step(double dt_max) {
   double dt_mech = f * limit;
   double dt;
   if (tc.fixed_dt > 0.0) {
-    if (tc.fixed_dt > dt_mech) {
-      std::ostringstream s;
-      s << "fixed_dt = " << tc.fixed_dt << " s exceeds the mechanical stability limit (eqs. 23-24) "
-        << dt_mech << " s (= " << f << " x " << limit << " s) set by "
-        << (mech_limit_.dt < 1e299 ? describe_limit(mech_local_, mech_limit_.dt)
-                                  : describe_limit(initial_local_, initial_limit_) + " (evaluated as if active: every cell is still liquid)")
-        << " at t = " << time_
-        << " s; lower time.fixed_dt or use time.target_dt with mass scaling";
-      throw NumericalError(s.str());
-    }
+    check_fixed_step();  // preflight.cpp: throws above the mechanical or thermal limit
     dt = tc.fixed_dt;
     dt_control_ = "fixed";
   } else if (tc.mass_scaling()) {
@@ -178,14 +169,6 @@ double Simulation::choose_step(double dt_max) {
   }
   const double dt_th = f * thermal_limit_.dt;
   if (!tc.thermal_subcycling && dt > dt_th) {
-    if (tc.fixed_dt > 0.0) {
-      std::ostringstream s;
-      s << "fixed_dt = " << tc.fixed_dt << " s exceeds the thermal stability limit (eq. 18) " << dt_th
-        << " s (= " << f << " x " << thermal_limit_.dt << " s) set by "
-        << describe_limit(thermal_local_, thermal_limit_.dt) << " at t = " << time_
-        << " s; lower time.fixed_dt or set time.thermal_subcycling = true";
-      throw NumericalError(s.str());
-    }
     dt = dt_th;
     dt_control_ = "thermal limit";
   }

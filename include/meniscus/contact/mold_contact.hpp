@@ -7,7 +7,9 @@
 // i.e. the spring of the surface cell itself: a penetration of order (p / (λ+2μ)) h_c under a pressure p.
 // Tangential (Coulomb, return mapping on an elastic-slip spring of the same stiffness):
 //   f_t* = f_t^n − k_a Δt v_rel,t ;  f_t = f_t*  if |f_t*| ≤ μ f_n, else μ f_n f_t*/|f_t*|  (slip: W_fric += μ f_n |Δs|)
-// Heat: Q_a = h_g(d_a, T_a, T_m) (T_m − T_a) A_a with d_a = max(g_a, 0) from the last mechanical update.
+// Heat: Q_a = h_g(d_a, T_a, T_m) (T_m − T_a) A_a with d_a = max(g_a, 0) from the last mechanical update; or,
+// with a prescribed profile instead of the gap law, Q_a = −q(t) A_a (heat flux out of the strand) or
+// Q_a = h(t) (T_m − T_a) A_a (a coefficient). The mechanics are the same in all three.
 // Stability: a spring k on a node of mass m needs Δt ≤ 2/√(k/m); the penalty masses m_a = k_a (Δt/(2f))² added
 // to the element-scaled masses keep ω Δt ≤ 2f, since (K_e + k)/(m_e + m_c) ≤ max(K_e/m_e, k/m_c).
 // Partitions: A_a and k_a are sums over facets that may lie on several ranks; each facet's terms are written at
@@ -47,8 +49,12 @@ class MoldContact {
   /// Penalty normal force and Coulomb friction at time t (u at t, v at t − dt/2) added into f [node*3+d]. Moves
   /// the mold from its last time to t first. Updates the per-node gap used by add_heat.
   void add_forces(const Model& model, double t, double dt, std::vector<double>& f);
-  /// Q_a = h_g (T_m(t) − T_a) A_a added into heat [node], W. Uses the gaps of the last add_forces. Returns Σ Q_a.
+  /// Q_a = h_g (T_m(t) − T_a) A_a added into heat [node], W (or the prescribed flux or coefficient). Uses the
+  /// gaps of the last add_forces. Returns Σ Q_a.
   double add_heat(const Model& model, double t, std::vector<double>& heat) const;
+  /// Per contact node (nodes() order): the heat flux out of the strand q_a, W/m², and the conductance
+  /// h_a = q_a / (T_a − T_m), W/(m² K), that add_heat applies at time t (for output).
+  void surface_heat(const Model& model, double t, std::vector<double>& flux, std::vector<double>& conductance) const;
 
   /// Recomputes k_a from the blocks' current tangent moduli (keeps the old value where a cell gives none).
   /// Collective when partitioned (one nodal sum across ranks).
@@ -96,6 +102,10 @@ class MoldContact {
   MoldSurface mold_;
   GapConductance conductance_;
   Table1D mold_temperature_;
+  ContactHeat heat_mode_ = ContactHeat::gap_law;
+  Table1D heat_flux_, heat_coefficient_;  ///< the prescribed profiles (heat_mode_ flux / coefficient)
+  /// W/(m² K) and W/m² out of the strand at node i (strand temperature ts, mold tm, time t).
+  double conductance_at(std::size_t i, double ts, double tm, double t) const;
   double friction_ = 0.1, penalty_scale_ = 1.0;
   int dim_ = 2;
   CornerSum sum_;

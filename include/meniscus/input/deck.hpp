@@ -12,19 +12,10 @@
 #include <vector>
 
 #include "meniscus/core/table.hpp"
+#include "meniscus/input/source_map.hpp"
 
 namespace meniscus {
 
-/// Where a value came from: "cases/x.toml:12:3: block[1].group".
-struct SourceRef {
-  std::string file;
-  int line = 0;
-  int column = 0;
-  std::string key;  ///< dotted key path, arrays as name[i] (0-based)
-  std::string str() const {
-    return file + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " + key;
-  }
-};
 
 // ---------------------------------------------------------------- mesh
 struct MeshConfig {
@@ -54,9 +45,15 @@ struct ElasticProperties {
   Table1D thermal_strain;  ///< linear thermal strain ε_th vs °C (0 at the reference temperature, eq. 27)
 };
 
-/// Plain-carbon steel (issue 4): constitutive laws and generated property tables.
+/// Plain-carbon steel: constitutive laws and generated property tables. The composition gives the solidus and
+/// liquidus when neither the deck nor a grade does (Won & Thomas 2001, material/steel_solidification.hpp).
 struct SteelConfig {
   double carbon = 0.27;                  ///< wt% C
+  double manganese = 1.52;               ///< wt% Mn
+  double silicon = 0.34;                 ///< wt% Si
+  double phosphorus = 0.015;             ///< wt% P
+  double sulfur = 0.012;                 ///< wt% S
+  double cooling_rate = 10.0;            ///< °C/s through the mushy zone, for the computed solidus
   double liquid_yield_stress = 0.01e6;   ///< Pa, the near-zero-strength J2 model above the solidus
   double ferrite_switch = 0.10;          ///< δ law when (δ+α) > this fraction of the solid
   Table1D ferrite_fraction;              ///< optional user curve: (δ+α) share of the solid vs °C
@@ -115,9 +112,12 @@ struct MechanicalBc {
 };
 
 // ---------------------------------------------------------------- mold contact
-/// A rigid mold wall against the strand's outer surface (issue 5): node-to-polyline penalty contact with Coulomb
-/// friction and the gap-dependent heat transfer of paper eq. 28. The polyline lies in the x-y plane;
-/// in 3D it is extruded along z (tested with a hex block pressed on it).
+/// How heat crosses a contact: the gap law of paper eq. 28, or a measured profile that replaces it.
+enum class ContactHeat { gap_law, flux, coefficient };
+
+/// A rigid mold wall against the strand's outer surface: node-to-polyline penalty contact with Coulomb
+/// friction and the gap-dependent heat transfer of paper eq. 28 (or a prescribed heat flux or coefficient). The
+/// polyline lies in the x-y plane; in 3D it is extruded along z (tested with a hex block pressed on it).
 struct ContactConfig {
   SourceRef where;
   std::string group;  ///< facet set of the strand surface that may touch the mold
@@ -133,6 +133,10 @@ struct ContactConfig {
   Table1D gas_conductivity;         ///< W/(m K) vs mean gap temperature °C (default: air, Incropera)
   double contact_resistance = 0.0;  ///< R_c, m² K/W
   double strand_emissivity = 0.8, mold_emissivity = 0.5;
+  ContactHeat heat = ContactHeat::gap_law;
+  Table1D heat_flux;                  ///< W/m² out of the strand vs time s (heat = flux)
+  Table1D heat_transfer_coefficient;  ///< W/(m² K) vs time s: q = h (T_mold − T) into the strand (heat = coefficient)
+  bool adjust = false;                ///< move a mold that starts inside the strand out to touch it (mold_placement.hpp)
 };
 
 // ---------------------------------------------------------------- time control
@@ -187,6 +191,9 @@ struct Deck {
   TimeControl time;
   OutputConfig output;
   ParallelConfig parallel;
+  SourceMap sources;               ///< where each given key is (for checks made after parsing)
+  std::vector<std::string> notes;     ///< what set-up changed that the user should hear of (dropped output times)
+  std::vector<std::string> warnings;  ///< implausible values found at set-up, each "where: key: what" (sanity_checks.hpp)
 
   const MaterialConfig* find_material(const std::string& name) const {
     for (const auto& m : materials) if (m.name == name) return &m;

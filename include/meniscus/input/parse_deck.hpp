@@ -29,8 +29,9 @@ Deck parse_deck(const std::filesystem::path& file, const std::vector<std::string
 /// only on 2D meshes; no z component on 2D meshes. Throws InputError naming the deck file, line and key.
 void validate_deck_against_mesh(const Deck& deck, const Mesh& mesh);
 
-/// The resolved deck as TOML (every value, defaults included, units in comments), printed at run start.
-/// Parsing it again gives the same Deck.
-std::string describe_deck(const Deck& deck);
+/// The resolved deck as TOML (every value, defaults included, units in comments), written by a run to
+/// DIR/deck.resolved.toml. Parsing it again gives the same Deck. `written_to`: the folder the text will be
+/// written to; a non-empty one makes mesh.file relative to it, so that the file is a valid deck where it lies.
+std::string describe_deck(const Deck& deck, const std::filesystem::path& written_to = {});
 
 }  // namespace meniscus

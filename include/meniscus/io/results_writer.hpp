@@ -45,9 +45,12 @@ struct OutputPartition {
 
 class ResultsWriter {
  public:
-  /// Creates `dir` (rank 0) and dir/results.h5, and writes /mesh. Collective.
+  /// Creates `dir` (rank 0) and dir/results.h5, and writes /mesh. Collective. With `continue_after` ≥ 0 and an
+  /// existing dir/results.h5 of the same mesh, continues that file instead (a restart in its own folder): the
+  /// steps after `continue_after` (s) are removed and new steps are numbered after the ones kept
+  /// (results_continue.cpp). Another mesh there is an InputError.
   ResultsWriter(const std::filesystem::path& dir, const Mesh& mesh, const Communicator& comm,
-                const OutputPartition& partition = {});
+                const OutputPartition& partition = {}, double continue_after = -1.0);
   ~ResultsWriter();  ///< closes if not closed (errors are swallowed: call close() to see them)
   ResultsWriter(const ResultsWriter&) = delete;
   ResultsWriter& operator=(const ResultsWriter&) = delete;
@@ -77,6 +80,8 @@ class ResultsWriter {
 
  private:
   void write_mesh(const Mesh& mesh, std::span<const std::int64_t> global_node_ids);
+  /// Reads the steps of the open file up to `keep_until` into steps_ and unlinks the later ones. Collective.
+  void continue_existing(double keep_until);
   void write_xdmf() const;
 
   std::filesystem::path dir_;

@@ -3,9 +3,10 @@
 //
 // One temporal collection; every step is a Uniform grid that points at the shared /mesh datasets and at the
 // step's fields. Scalars are Scalar attributes, 3-component fields Vector, 6-component fields (Voigt
-// xx yy zz yz xz xy) six Scalar attributes name_xx … name_xy cut from the E × 6 dataset by HyperSlab items
-// (XDMF's own Tensor6 order is xx xy xz yy yz zz, so declaring Tensor6 would mislabel the shear components),
-// other widths Matrix.
+// xx yy zz yz xz xy) six Scalar attributes name_xx … name_xy, each pointing at the 1-D dataset of that component
+// that the writer stores next to the E × 6 one, other widths Matrix. No HyperSlab or Function items: ParaView's
+// Xdmf3 readers skip them and meshio cannot read them; and a 6-component attribute (Tensor6 or Matrix) is
+// labelled XX YY ZZ XY YZ XZ by ParaView, which would mislabel our shear components.
 #pragma once
 #include <cstdint>
 #include <filesystem>

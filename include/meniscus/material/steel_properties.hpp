@@ -11,6 +11,7 @@
 //   §5.4 density, Harste / Jablonka et al. 1991 [R]: ρ = Σ f_i ρ_i; TLE = (ρ(T_ref)/ρ(min(T, T_sol)))^(1/3) − 1
 // Temperatures in °C, %C in wt%.
 #pragma once
+#include <string>
 #include <string_view>
 
 #include "meniscus/input/deck.hpp"
@@ -33,9 +34,13 @@ double steel_youngs_modulus(double temperature, double solidus);                
 /// Thermal linear expansion TLE(T) relative to `reference` (°C), both clamped to ≤ T_sol (§5.4).
 double steel_thermal_strain(double temperature, double reference, const PhaseModel& m);
 
-/// Known grades. "paper_0.27C": the paper's steel, 0.27 %C, T_liq 1500.7 °C, T_sol 1411.79 °C, ρ 7400 kg/m³,
-/// L_f 271 kJ/kg. Sets the model to steel. Returns false (and changes nothing) for an unknown name.
+/// Known grades (steel_grades.cpp): each sets the model to steel and a composition (C, Mn, Si, P, S);
+/// "paper_0.27C" also sets the paper's T_liq 1500.7 °C, T_sol 1411.79 °C, ρ 7400 kg/m³ and L_f 271 kJ/kg. The
+/// other grades leave solidus and liquidus to the composition. Returns false (and changes nothing) for an
+/// unknown name.
 bool apply_steel_grade(std::string_view grade, MaterialConfig& m);
+/// The names apply_steel_grade knows, comma-separated (for messages and docs).
+std::string steel_grade_names();
 
 /// Fills every EMPTY table of m.thermal, m.elastic and m.steel.ferrite_fraction from the specification (and a
 /// zero density or latent heat with the defaults above); tables the user gave are kept. The tables are uniform

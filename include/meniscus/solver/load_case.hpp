@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 // Everything before the first solver object: parse and validate the deck, read and check the mesh, validate the
-// deck's groups against it. Any problem is an InputError here, before an output folder exists.
+// deck's groups against it, and the physical sanity checks (input/sanity_checks.hpp, contact/mold_placement.hpp;
+// their warnings and notes land in deck.warnings / deck.notes). Any problem is an InputError here, before an
+// output folder exists.
 #pragma once
 #include <filesystem>
 #include <string>

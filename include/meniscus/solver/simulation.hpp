@@ -46,6 +46,8 @@ struct EnergyAudit {
 };
 
 struct RunSummary {
+  std::string run_id;
+  std::vector<std::string> warnings;  ///< set-up warnings (RunOptions::warnings)
   long steps = 0;
   double end_time = 0.0, wall_s = 0.0, ns_per_element_step = 0.0, peak_rss_mb = 0.0;
   int elements = 0, nodes = 0, dofs = 0, ranks = 1;
@@ -61,6 +63,7 @@ struct RunOptions {
   std::filesystem::path restart_dir;      ///< non-empty: continue from DIR/checkpoint.bin
   bool progress = true;                   ///< progress lines on stdout
   double stop_time = -1.0;                ///< < 0: deck end time; else stop (and checkpoint) here
+  std::vector<std::string> warnings{};    ///< set-up warnings to record in summary.json
 };
 
 class Simulation {
@@ -75,6 +78,9 @@ class Simulation {
   void step(double t_land = 1e300);
   /// The whole run: outputs, probes, progress, checkpoints, summary.json. Returns the summary.
   RunSummary run(const RunOptions& options);
+  /// After initialize(): what the run checks before its first step (preflight.cpp): every probe point lies in
+  /// the mesh (InputError), a fixed step is within the stability limits (NumericalError). Collective.
+  void check_before_first_step() const;
 
   const Model& model() const { return model_; }
   const Distribution& distribution() const { return dist_; }
@@ -109,8 +115,12 @@ class Simulation {
   std::vector<double> gather_node_field(const std::vector<double>& local, int components) const;
   std::vector<double> gather_cell_field(const std::vector<double>& local, int components) const;
 
+  /// Checkpoints carry the run id and the model's identity (checkpoint_identity.hpp); read_checkpoint refuses one
+  /// of another mesh or model (InputError naming what differs) and takes its run id.
   void write_checkpoint(const std::filesystem::path& file) const;
   void read_checkpoint(const std::filesystem::path& file);
+  const std::string& run_id() const { return run_id_; }
+  void set_run_id(std::string id) { run_id_ = std::move(id); }
 
   /// Repartitions from the current state, each cell weighted by parallel.solid_cell_weight when some node is
   /// below the liquidus (else 1), and moves the state there through a checkpoint at `scratch` (removed
@@ -125,6 +135,8 @@ class Simulation {
   /// Partition weight of each local cell from the current temperatures (rebalance.cpp).
   std::vector<int> cell_weights() const;
   double choose_step(double dt_max);
+  /// Throws NumericalError when time.fixed_dt exceeds the current mechanical or thermal limit (preflight.cpp).
+  void check_fixed_step() const;
   void apply_kinematic_bcs(double dt);
   double kick_and_drift(double dt);
   void advance_temperatures(double dt);
@@ -187,6 +199,7 @@ class Simulation {
   StableStep initial_local_;      ///< this rank's candidate for it
   bool any_failed_ = false;
   std::string dt_control_ = "target";
+  std::string run_id_;  ///< identity of this run and of its checkpoints (run_folder.hpp)
 };
 
 }  // namespace meniscus
