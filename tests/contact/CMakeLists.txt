@@ -1,4 +1,4 @@
-foreach(t gap_conductance contact_deck)
+foreach(t gap_conductance contact_deck mold_placement)
   meniscus_add_test(NAME test_contact_${t} SOURCES test_${t}.cpp LIBS meniscus_contact meniscus_input LABELS contact)
 endforeach()
 foreach(t block billet)

@@ -1,5 +1,5 @@
 meniscus_add_test(NAME test_input
-  SOURCES test_parse_deck.cpp test_bad_decks.cpp test_material_tables.cpp test_deck_docs.cpp
+  SOURCES test_parse_deck.cpp test_bad_decks.cpp test_material_tables.cpp test_deck_docs.cpp test_sanity_checks.cpp
   LIBS meniscus_input
   LABELS input)
 # The same decks against the meshes they name (gmsh meshes the .geo files).
