@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# The console and the resolved deck. A Weiner–Boley run with a mold 5 mm beyond its liquid side (a contact that
+# never touches, and a far-mold warning) and `--set time.end=0.3` alone:
+#   - stdout holds progress lines and the final two lines only (no deck echo); stderr the note on the dropped
+#     output times and the warning, which summary.json records too;
+#   - DIR/deck.resolved.toml holds every section, the [[contact]] included, and its mesh.file resolves from DIR;
+#   - running that file, from another working folder, reproduces the run bit for bit (every output, every probe
+#     file, the step count), and its own resolved deck is the same text.
+# And the billet's documented short run, `--set time.end=3`, passes `check` with the note.
+source "$(dirname "$0")/cli_lib.sh" "$@"
+
+sed "s#\.\./meshes/#$SRC/meshes/#" "$SRC/cases/weiner_boley_2d.toml" >wb_mold.toml
+cat >>wb_mold.toml <<'TOML'
+
+[[contact]]
+group = "liquid_side"
+mold = [[0.035, -0.01], [0.035, 0.01]]
+TOML
+"$MENISCUS" run wb_mold.toml --set time.end=0.3 --set output.interval=0.1 -o A >A.out 2>A.err
+expect_rc 0 $? "run A"
+bad_lines=$(grep -vE '^  t [0-9.e+-]+ +s \( *[0-9.]+%\)  step |^meniscus: completed at t = |^  results in ' A.out)
+[[ -z $bad_lines ]] || fail "stdout holds more than progress lines: $(head -c 300 <<<"$bad_lines")"
+expect_in A.err "meniscus: note: " "run A stderr"
+expect_in A.err "output times after time.end = 0.3 s dropped: 5, 21 s" "run A stderr"
+expect_in A.err "meniscus: warning: wb_mold.toml:71:8: contact[0].mold: the nearest node of 'liquid_side' is 5 mm" \
+  "run A stderr"
+expect_in A/summary.json "contact[0].mold: the nearest node of 'liquid_side' is 5 mm" "A/summary.json warnings"
+
+resolved=A/deck.resolved.toml
+[[ -s $resolved ]] || fail "no $resolved"
+for section in "[mesh]" "[material.table1]" "[[block]]" "[initial]" "[[thermal_bc]]" "[[mechanical_bc]]" \
+  "[[contact]]" "[time]" "[output]" "[[output.probe]]" "[parallel]"; do
+  grep -qxF "$section" "$resolved" || fail "$resolved has no $section"
+done
+mesh_file=$(sed -n 's/^file = "\(.*\)"$/\1/p' "$resolved")
+[[ $mesh_file != /* && -f A/$mesh_file ]] || fail "mesh.file '$mesh_file' of $resolved does not resolve from A/"
+
+(cd / && "$MENISCUS" run "$WORK/$resolved" -q -o "$WORK/A2") >A2.out 2>A2.err
+expect_rc 0 $? "run A/deck.resolved.toml from /"
+times_of() { "$H5_STEPS" times "$1/results.h5" | awk '{ print $2 }'; }
+[[ $(times_of A) == "$(times_of A2)" && -n $(times_of A) ]] || fail "output times: A '$(times_of A)', A2 '$(times_of A2)'"
+for t in $(times_of A); do
+  "$H5_STEPS" same-at A/results.h5 A2/results.h5 "$t" || fail "A and A2 differ at t = $t s"
+done
+for key in steps thermal_substeps end_time; do
+  [[ $(json_value A/summary.json "$key") == "$(json_value A2/summary.json "$key")" ]] ||
+    fail "summary.json $key: A $(json_value A/summary.json "$key"), A2 $(json_value A2/summary.json "$key")"
+done
+for f in A/probes/*.csv; do
+  cmp -s "$f" "A2/probes/${f#A/probes/}" || fail "probe file $f differs in A2"
+done
+diff <(tail -n +2 A/deck.resolved.toml) <(tail -n +2 A2/deck.resolved.toml) >resolved.diff ||
+  fail "the resolved deck of the rerun differs: $(head -c 400 resolved.diff)"
+
+"$MENISCUS" check "$SRC/cases/billet.toml" --set time.end=3 >billet.out 2>billet.err
+expect_rc 0 $? "check cases/billet.toml --set time.end=3"
+expect_in billet.err "output times after time.end = 3 s dropped: 5, 10, 17 s" "check billet --set time.end=3"
+finish
