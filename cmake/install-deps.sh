@@ -17,7 +17,10 @@ packages=(
   libcli11-dev                                   # command-line parsing
   libfmt-dev                                     # formatting
   python3 python3-numpy python3-matplotlib python3-h5py   # plotting and study scripts
+  python3-meshio                                 # the test that meshio reads every field of results.xdmf
 )
+# Optional, not installed here: python3-paraview (about 540 MB with its libraries). Where pvpython exists, ctest
+# also checks that ParaView's XDMF readers read every field (cli_viewers_paraview).
 
 missing=()
 for p in "${packages[@]}"; do

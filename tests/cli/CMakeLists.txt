@@ -11,3 +11,17 @@ foreach(t bad_input check_writes_nothing restart sigint numerical_failure resolv
                    $<TARGET_FILE:h5_steps> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/${t}.work)
   set_tests_properties(cli_${t} PROPERTIES TIMEOUT 120 LABELS cli)
 endforeach()
+# Every field through the viewers' own readers: meshio always (python3-meshio), ParaView where pvpython exists
+# (Debian python3-paraview; not in cmake/install-deps.sh, it brings some 540 MB of libraries).
+add_test(NAME cli_viewers_meshio
+         COMMAND ${MENISCUS_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/test_viewers.sh $<TARGET_FILE:meniscus_cli>
+                 $<TARGET_FILE:h5_steps> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/viewers_meshio.work meshio)
+set_tests_properties(cli_viewers_meshio PROPERTIES TIMEOUT 120 LABELS cli)
+find_program(MENISCUS_PVPYTHON pvpython)
+if(MENISCUS_PVPYTHON)
+  add_test(NAME cli_viewers_paraview
+           COMMAND ${MENISCUS_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/test_viewers.sh $<TARGET_FILE:meniscus_cli>
+                   $<TARGET_FILE:h5_steps> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/viewers_paraview.work
+                   paraview ${MENISCUS_PVPYTHON})
+  set_tests_properties(cli_viewers_paraview PROPERTIES TIMEOUT 300 LABELS cli)
+endif()
