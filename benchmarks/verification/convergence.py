@@ -59,7 +59,7 @@ def run(meniscus, h_mm, target, end, length, cache):
         with h5py.File(os.path.join(d, "results.h5"), "r") as f:
             xyz = f["/mesh/coordinates"][:]
             conn = f["/mesh/connectivity"][:]
-            g = f["/steps/000000"]
+            g = f["/steps/000001"]  # the output at `end` (000000 is the state at t = 0)
             T = g["temperature"][:]
             sig = g["stress"][:]
             t = float(g.attrs["time"])

@@ -49,7 +49,7 @@ def main():
                                                       f"time.end={a.end!r}", "output.times=[5.0, %r]" % a.end])
                 row["status"] = s["status"]
                 if s["status"] == "completed":
-                    ms = [wm.step_metrics(a.meniscus, os.path.join(d, "results.h5"), k) for k in (0, 1)]
+                    ms = [wm.step_metrics(a.meniscus, os.path.join(d, "results.h5"), k) for k in (1, 2)]  # 0: t = 0
                     row.update(wall_s=s["wall_s"], ns_per_element_step=s["ns_per_element_step"], steps=s["steps"],
                                thermal_substeps=s["thermal_substeps"],
                                max_ke_se=s["max_kinetic_to_strain_energy_ratio"],

@@ -38,7 +38,7 @@ def one(meniscus, series, end, bulk, target):
         s = wm.run_case(meniscus, deck, d, over)
         row["status"] = s["status"]
         if s["status"] == "completed":
-            m = wm.step_metrics(meniscus, os.path.join(d, "results.h5"), 0)
+            m = wm.step_metrics(meniscus, os.path.join(d, "results.h5"), 1)  # step 0 is the state at t = 0
             row.update(steps=s["steps"], wall_s=s["wall_s"], max_ke_se=s["max_kinetic_to_strain_energy_ratio"],
                        max_added_mass_ratio=s["max_added_mass_ratio"], rms_stress_error_pct=100 * m["rms_rel"],
                        peak_error_pct=100 * max(m["peak_y_rel"], m["peak_z_rel"]),

@@ -142,7 +142,7 @@ if __name__ == "__main__":
     men, h5 = sys.argv[1], sys.argv[2]
     with h5py.File(h5, "r") as f:
         n = len(f["/steps"])
-    for k in range(n):
+    for k in range(1, n):  # step 0 is the state at t = 0
         m = step_metrics(men, h5, k)
         print({a: (round(b, 5) if isinstance(b, float) else b) for a, b in m.items()
                if not isinstance(b, np.ndarray)}, "PASS" if passes(m) else "FAIL")
