@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Billet shell slice (Koric, Hibbeler & Thomas 2009, sec. 5 and Figure 6; steel-properties.md §6.3): a 2D
+// Billet shell slice (Koric, Hibbeler & Thomas 2009, sec. 5 and Figure 6; docs/billet.md): a 2D
 // transverse slice of the strand near the mold wall of a square billet with a rounded corner. Units: METRES.
 //
 // The domain is one octant (octant = 1, the default: y ≥ x, with the diagonal x = y as a mirror plane of any

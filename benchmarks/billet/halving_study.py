@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: MIT
-"""The billet benchmark of issue 5: the full 17 s of cases/billet.toml on one core, timed, and the same run with
+"""The billet benchmark: the full 17 s of cases/billet.toml on one core, timed, and the same run with
 every value of its target_dt schedule halved; then compare_runs.py checks that the results do not move (shell
 thickness within 2 %, stresses within 0.2 MPa).  Usage: halving_study.py [MENISCUS] [OUT_DIR] [key=value ...]
 (defaults: build/meniscus, results/billet_halving). Takes about 1 + 2 minutes on a free core."""

@@ -1,4 +1,4 @@
-# Mold contact: rigid mold polylines, penalty contact with Coulomb friction, gap heat transfer (issue 5).
+# Mold contact: rigid mold polylines, penalty contact with Coulomb friction, gap heat transfer.
 # It reads and writes the solver's Model arrays (a header-only struct) and calls no solver function, so
 # meniscus_solver can link it without a cycle.
 add_library(meniscus_contact STATIC

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Backward-Euler increment of Kozlowski III (steel-properties.md §3.3), solved by bounded Newton.
+// Backward-Euler increment of Kozlowski III (docs/materials.md, local integration), solved by bounded Newton.
 #include "meniscus/material/kozlowski.hpp"
 
 #include <algorithm>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Model PB of steel-properties.md §4.1 (see the header for the equations).
+// Phase-fraction model PB of docs/materials.md (see the header for the equations).
 #include "meniscus/material/phase_fractions.hpp"
 
 #include <algorithm>

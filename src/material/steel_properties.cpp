@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Steel property functions and tables (steel-properties.md §5; equations in the header).
+// Steel property functions and tables (docs/materials.md; equations in the header).
 #include "meniscus/material/steel_properties.hpp"
 
 #include <algorithm>

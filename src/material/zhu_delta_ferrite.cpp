@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Backward-Euler increment of Zhu's δ-ferrite law (steel-properties.md §3.3), solved by bounded Newton.
+// Backward-Euler increment of Zhu's δ-ferrite law (docs/materials.md, local integration), solved by bounded Newton.
 #include "meniscus/material/zhu_delta_ferrite.hpp"
 
 #include <limits>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Repartitioning from the current state (issue 6: partition weights so that costly cells balance).
+// Repartitioning from the current state (partition weights so that costly cells balance; docs/parallel.md).
 //
 // Which cells are costly moves with the solidification front: a cell with solid or mushy material runs the
 // full constitutive update (Kozlowski III / Zhu, a bounded Newton solve, 120–250 ns in bench_material), a fully

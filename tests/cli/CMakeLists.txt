@@ -1,4 +1,4 @@
-# CLI behaviour with the real `meniscus` binary (issue 2): bad input writes nothing, restart is bit-for-bit,
+# CLI behaviour with the real `meniscus` binary: bad input writes nothing, restart is bit-for-bit,
 # SIGINT leaves a readable state, numerical failure keeps the last good state. Shell scripts; HDF5 is read by
 # the small h5_steps helper (C++, meniscus_io), so the tests need neither Python nor the HDF5 tools.
 add_executable(h5_steps h5_steps.cpp)

@@ -22,7 +22,7 @@ TEST(ContactDeck, BilletCaseParses) {
   EXPECT_DOUBLE_EQ(c.taper, 0.00785);
   EXPECT_DOUBLE_EQ(c.mold_temperature(10.0), 150.0);
   EXPECT_DOUBLE_EQ(c.critical_gap, 1e-4);
-  // The ferrostatic load is a pressure table: 0.049 MPa at mold exit (steel-properties.md §6.2).
+  // The ferrostatic load is a pressure table: 0.049 MPa at mold exit (docs/billet.md).
   const MechanicalBc* ferro = nullptr;
   for (const auto& bc : d.mechanical_bcs)
     if (bc.group == "liquid_side") ferro = &bc;

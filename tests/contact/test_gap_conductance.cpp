@@ -13,7 +13,7 @@ namespace meniscus {
 namespace {
 
 TEST(GapConductance, RadiationMatchesTheSpecificationExample) {
-  // steel-properties.md §6.1: T_s = 1100 °C, T_m = 200 °C, ε = 0.8 / 0.5 give 98 W/m² K.
+  // docs/billet.md: T_s = 1100 °C, T_m = 200 °C, ε = 0.8 / 0.5 give 98 W/m² K.
   EXPECT_NEAR(radiation_coefficient(1100.0, 200.0, 0.8, 0.5), 98.0, 1.0);
 }
 

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // Phase fractions and property tables of plain-carbon steel against the specification's worked values
-// (steel-properties.md §4.1 and §5), plus the structural properties: fractions sum to one, the solidus and
+// (docs/materials.md: the phase table and the properties), plus the structural properties: fractions sum to one, the solidus and
 // liquidus are hit exactly, thermal expansion is continuous, enthalpy is monotonic.
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Heat transfer across the shell–mold gap (Koric, Hibbeler & Thomas 2009, eq. 28; steel-properties.md §6.1):
+// Heat transfer across the shell–mold gap (Koric, Hibbeler & Thomas 2009, eq. 28; docs/billet.md):
 //
 //   h_g = h_0                              d ≤ d_0,      h_0 = h_g(d_0) (the value "corresponding to d_0")
 //   h_g = 1 / (d / k_gas + R_c) + h_rad    d > d_0

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // Node-to-surface penalty contact of the strand's outer boundary with a rigid mold, Coulomb friction, and the
-// gap-dependent heat flow across the interface (issue 5; paper §4, eq. 28).
+// gap-dependent heat flow across the interface (paper §4, eq. 28).
 //
 // Normal (one-sided penalty): f_a = k_a max(0, −g_a) n_a, with the penalty stiffness chosen from the adjacent cell
 //   k_a = s_pen Σ_f (λ+2μ)_c A_{a,f} / h_c,   h_c = V_c / A_f  (the cell's depth behind facet f)

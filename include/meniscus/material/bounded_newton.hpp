@@ -2,7 +2,7 @@
 // Bounded Newton–Raphson for one monotone scalar equation f(x) = 0 whose root is known to lie in [lo, hi].
 //
 // Koric & Thomas 2006 (IJNME 66:1955) integrate the creep laws by "implicit integration followed by a bounded
-// Newton–Raphson iteration"; the algorithm is that of the specification (steel-properties.md §3.3, steps 4–6),
+// Newton–Raphson iteration"; the algorithm is that of the specification (docs/materials.md, local integration),
 // which is the safeguarded Newton of Numerical Recipes' `rtsafe`:
 //   - every evaluation shrinks the bracket: the end whose residual has the sign of f(x) moves to x;
 //   - a Newton step x − f/f′ is taken only when it is finite, falls strictly inside the bracket and the residual

@@ -2,7 +2,7 @@
 // Isotropic elasticity in total form and the elastic predictor shared by the inelastic models.
 //
 //   μ = E/(2(1+ν)),  K = E/(3(1−2ν))
-//   ε_el* = ε_{n+1} − ε_th(T_{n+1}) I − ε_ie,n,   σ* = K tr(ε_el*) I + 2μ dev(ε_el*)        (steel-properties.md §3.1)
+//   ε_el* = ε_{n+1} − ε_th(T_{n+1}) I − ε_ie,n,   σ* = K tr(ε_el*) I + 2μ dev(ε_el*)        (docs/materials.md)
 // Stress comes from the stored inelastic strain, not from an increment, so a change of E(T) alone never creates
 // a spurious stress (CON2D writes σ = D(T)(ε − ε_th − ε_ie)).
 #pragma once

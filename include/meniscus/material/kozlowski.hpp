@@ -5,7 +5,7 @@
 //   Q = 44 465 K,  f1 = 130.5 − 5.128e-3 TK (MPa),  f2 = −0.6289 + 1.114e-3 TK,  f3 = 8.132 − 1.54e-3 TK,
 //   f_C = 46 550 + 71 400 %C + 120 000 %C²   (MPa^−f3 / s)               [P]; Kozlowski et al. 1992 [R]
 //
-// Written, as the specification requires (steel-properties.md §1), in its odd form so that load reversal works:
+// Written, as docs/materials.md states, in its odd form so that load reversal works:
 //   F(σ, ε) = A sign(x) |x|^f3,  x = σ − h(ε),  h(ε) = sign(ε) f1 |ε|^f2,  A = f_C exp(−Q/TK).
 // σ is the signed equivalent stress in MPa, ε the signed equivalent inelastic strain (the hardening variable).
 //

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Phase fractions (liquid, δ, γ, α) of a plain-carbon steel: the calibrated pseudo-binary model "PB".
 //
-// steel-properties.md §4.1 [S]: the metastable Fe–C lines (δ-liquidus 1538 °C → (0.53 %C, 1495 °C); peritectic
+// docs/materials.md [S]: the metastable Fe–C lines (δ-liquidus 1538 °C → (0.53 %C, 1495 °C); peritectic
 // 1495 °C with δ 0.09, γ 0.17 %C; A4 from 1394 °C at 0 %C; A3 = 912 − 240.26 %C; A1 = 727 °C; α holds 0.0218 %C)
 // shifted so that the binary liquidus falls on the given T_liq; the solid fraction is linear between T_sol and
 // T_liq, so both temperatures are hit exactly by construction.
@@ -43,7 +43,7 @@ double ferrite_share_of_solid(double temperature, const PhaseModel& m);
 
 PhaseFractions steel_phase_fractions(const PhaseModel& m, double temperature);
 
-/// The contract's form: steel-properties.md §4.1 for %C with given T_liq and T_sol (°C).
+/// The same for %C with given T_liq and T_sol (°C).
 inline PhaseFractions steel_phase_fractions(double temperature, double carbon, double liquidus, double solidus) {
   return steel_phase_fractions(PhaseModel{carbon, liquidus, solidus, 10.0}, temperature);
 }

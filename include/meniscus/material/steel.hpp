@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Solidifying plain-carbon steel: Kozlowski III (austenite), Zhu's δ law (ferrite), J2 liquid/mushy model.
 //
-// Phase-switching rule (steel-properties.md Appendix A, step 4; Li & Thomas 2004 [R]; the paper §4.1–4.2 [P]):
+// Phase-switching rule (docs/materials.md; Li & Thomas 2004 [R]; the paper §4.1–4.2 [P]):
 //   T ≥ T_sol                              → liquid: J2 with σ_Y = 0.01 MPa, ε̃ reset to 0 (no memory on re-solidifying)
 //   T < creep cut-off                      → elastic (both laws are fitted above ≈ 950 °C; Zhu's n is singular at 108 °C)
 //   (δ + α) share of the solid > 10 %      → Zhu's δ-ferrite law

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Temperature- and composition-dependent properties of plain-carbon steel, and the generated property tables.
 //
-// Every property is data: these functions are the specification's defaults (steel-properties.md §5), sampled
+// Every property is data: these functions are the defaults of docs/materials.md, sampled
 // into Table1D by resolve_steel_tables, and a deck replaces any of them with its own table.
 //   §5.1 conductivity, Harste 1989 [R]: k = f_α k_α + f_γ k_γ + f_δ k_δ + f_l k_l
 //   §5.2 enthalpy [S]: EN 1993-1-2 c(T) integrated up to 900 °C, then phase-weighted H_γ, H_δ, H_l with

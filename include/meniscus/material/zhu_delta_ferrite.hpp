@@ -4,7 +4,7 @@
 //   ε̇ = 0.1 |σ / (f_δc (TK/300)^−5.52 (1 + 1000 ε)^m)|^n             Koric, Hibbeler & Thomas 2009, eq. (26)
 //   f_δc = 1.3678e4 %C^−5.56e-2 (MPa),  m = −9.4156e-5 TK + 0.3495,  n = 1/(1.617e-4 TK − 0.06166)   [P]; Zhu 1993 [R]
 //
-// Odd form (steel-properties.md §2): F = 0.1 sign(σ) |σ/K(ε)|^n, K(ε) = K0 (1 + 1000|ε|)^m, K0 = f_δc (TK/300)^−5.52.
+// Odd form (docs/materials.md): F = 0.1 sign(σ) |σ/K(ε)|^n, K(ε) = K0 (1 + 1000|ε|)^m, K0 = f_δc (TK/300)^−5.52.
 // n is singular at TK = 381 K: the law is only called above the steel model's creep cut-off temperature.
 //
 // The increment solves Φ(Δ) = σ̃* − k Δ − K(ε̃_n + Δ) (Δ/(0.1 Δt))^(1/n) = 0 on the Lush–Zhu bracket
