@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: MIT
-"""Do two billet runs agree? The issue's step-halving criterion: shell thickness within 2 % and stresses within
+"""Do two billet runs agree? The step-halving criterion of docs/billet.md: shell thickness within 2 % and stresses within
 0.2 MPa. Compares the solidus depth at the face centre and along the corner diagonal at every common output time
 from 2 s on (earlier the shell is a few cells thick), and at the last common output the stresses the paper reports
 (Figure 8: the surface compression and the sub-surface tensile island, i.e. the extremes of σx and σy) — the

@@ -106,7 +106,7 @@ def step_metrics(meniscus, h5file, step):
 
 
 def passes(m):
-    """The issue's criteria for one step."""
+    """The verification criteria of docs/verification.md for one step."""
     ok = m["max_T_error_C"] <= 1.0
     for c in "yz":
         ok &= m[f"surface_{c}_rel"] <= 0.03 and m[f"peak_{c}_rel"] <= 0.03
