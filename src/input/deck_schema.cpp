@@ -185,8 +185,10 @@ constexpr KeyDescriptor schema[] = {
   {"contact[].velocity_y", K::time_table, N::optional, "0.0", "m/s", any, "",
    "Rigid translation velocity of the mold, y component, vs time."},
   {"contact[].taper", K::real, N::optional, "0.0", "1/m", non_negative, "",
-   "Linear taper: fraction of the mold width lost per metre below the meniscus; the mold shrinks towards "
-   "`taper_center` as 1 − taper · casting_speed · t."},
+   "Linear taper: fraction of the mold width lost per metre below the meniscus. Every vertex P of the polyline "
+   "moves to c + (P₀ − c)(1 − taper · casting_speed · t), c = `taper_center`: the mold shrinks uniformly towards "
+   "c, each face moving inward at taper · casting_speed times its distance from c, corners keeping their shape "
+   "(docs/billet.md, \"What the taper does\")."},
   {"contact[].casting_speed", K::real, N::optional, "0.0", "m/s", non_negative, "",
    "Casting speed V_c that turns the taper into a rate."},
   {"contact[].taper_center", K::point, N::optional, "[0.0, 0.0]", "m", any, "",
