@@ -173,19 +173,7 @@ RunSummary Simulation::run(const RunOptions& opt) {
   if (restarting) {
     const std::filesystem::path checkpoint = opt.restart_dir / "checkpoint.bin";
     read_checkpoint(checkpoint);  // refuses another mesh or model, naming what differs
-    // A checkpoint older than the folder's last run (a reused folder) belongs to other results.
-    const std::string folder_run = summary_run_id(opt.restart_dir);
-    if (!folder_run.empty() && folder_run != run_id_)
-      throw InputError(fmt::format(
-          "{}: is stale: it was written by run {}, but {} holds the results of a later run {} (summary.json) that "
-          "wrote no checkpoint; rerun, or restart from a folder whose last run wrote its checkpoint",
-          checkpoint.string(), run_id_, opt.restart_dir.string(), folder_run));
-    if (tc.end_time <= time_ * (1.0 + 1e-12))
-      throw InputError(fmt::format("{}: time.end = {} s is not after the checkpoint time {} s of {}: nothing to run",
-                                   deck_.sources.at("time.end").str(), tc.end_time, time_, checkpoint.string()));
-    if (opt.stop_time > 0.0 && opt.stop_time <= time_)
-      throw InputError("--stop-time " + std::to_string(opt.stop_time) + " s is not after the checkpoint time " +
-                       std::to_string(time_) + " s of " + opt.restart_dir.string());
+    check_restart(opt.restart_dir, run_id_, time_, deck_, opt.stop_time);  // stale, or nothing left to run
   } else {
     check_before_first_step();  // probes and a fixed step, before any file exists
     run_id_ = comm_.broadcast_from_lowest(comm_.is_root(), comm_.is_root() ? new_run_id() : std::string());

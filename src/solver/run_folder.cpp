@@ -11,6 +11,7 @@
 #include <sstream>
 #include <vector>
 
+#include "meniscus/core/error.hpp"
 #include "meniscus/input/parse_deck.hpp"
 
 namespace meniscus {
@@ -39,6 +40,25 @@ void write_resolved_deck(const Deck& deck, const std::filesystem::path& dir) {
 
 void write_running_summary(const std::filesystem::path& dir, const std::string& run_id) {
   std::ofstream(dir / "summary.json") << fmt::format("{{\n  \"status\": \"running\",\n  \"run_id\": \"{}\"\n}}\n", run_id);
+}
+
+void check_restart(const std::filesystem::path& dir, const std::string& checkpoint_run, double checkpoint_time,
+                   const Deck& deck, double stop_time) {
+  const std::filesystem::path checkpoint = dir / "checkpoint.bin";
+  // A checkpoint older than the folder's last run (a reused folder) belongs to other results.
+  const std::string folder_run = summary_run_id(dir);
+  if (!folder_run.empty() && folder_run != checkpoint_run)
+    throw InputError(fmt::format(
+        "{}: is stale: it was written by run {}, but {} holds the results of a later run {} (summary.json) that "
+        "wrote no checkpoint; rerun, or restart from a folder whose last run wrote its checkpoint",
+        checkpoint.string(), checkpoint_run, dir.string(), folder_run));
+  if (deck.time.end_time <= checkpoint_time * (1.0 + 1e-12))
+    throw InputError(fmt::format("{}: time.end = {} s is not after the checkpoint time {} s of {}: nothing to run",
+                                 deck.sources.at("time.end").str(), deck.time.end_time, checkpoint_time,
+                                 checkpoint.string()));
+  if (stop_time > 0.0 && stop_time <= checkpoint_time)
+    throw InputError(fmt::format("--stop-time {} s is not after the checkpoint time {} s of {}", stop_time,
+                                 checkpoint_time, dir.string()));
 }
 
 void trim_probe_files(const std::filesystem::path& dir, int first_index, double time) {

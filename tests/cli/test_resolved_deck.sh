@@ -7,7 +7,8 @@
 #   - DIR/deck.resolved.toml holds every section, the [[contact]] included, and its mesh.file resolves from DIR;
 #   - running that file, from another working folder, reproduces the run bit for bit (every output, every probe
 #     file, the step count), and its own resolved deck is the same text.
-# And the billet's documented short run, `--set time.end=3`, passes `check` with the note.
+# The same for 0.02 s of the billet deck, and its documented short run, `--set time.end=3`, passes `check` with the
+# note.
 source "$(dirname "$0")/cli_lib.sh" "$@"
 
 sed "s#\.\./meshes/#$SRC/meshes/#" "$SRC/cases/weiner_boley_2d.toml" >wb_mold.toml
@@ -52,6 +53,18 @@ for f in A/probes/*.csv; do
 done
 diff <(tail -n +2 A/deck.resolved.toml) <(tail -n +2 A2/deck.resolved.toml) >resolved.diff ||
   fail "the resolved deck of the rerun differs: $(head -c 400 resolved.diff)"
+
+# The billet deck: a steel grade, a ferrostatic load (resolved as a pressure table), a 93-vertex tapered mold,
+# a skew mirror plane and two probes; 0.02 s of it, rerun from its resolved deck.
+"$MENISCUS" run "$SRC/cases/billet.toml" -q --set time.end=0.02 --set output.interval=0.01 -o P >P.out 2>P.err
+expect_rc 0 $? "run billet to 0.02 s"
+(cd / && "$MENISCUS" run "$WORK/P/deck.resolved.toml" -q -o "$WORK/P2") >P2.out 2>P2.err
+expect_rc 0 $? "run P/deck.resolved.toml"
+[[ $(times_of P) == "$(times_of P2)" && -n $(times_of P) ]] || fail "billet output times: P '$(times_of P)', P2 '$(times_of P2)'"
+for t in $(times_of P); do
+  "$H5_STEPS" same-at P/results.h5 P2/results.h5 "$t" || fail "the billet and its resolved deck differ at t = $t s"
+done
+cmp -s P/probes/face_fronts.csv P2/probes/face_fronts.csv || fail "the billet's face fronts differ in P2"
 
 "$MENISCUS" check "$SRC/cases/billet.toml" --set time.end=3 >billet.out 2>billet.err
 expect_rc 0 $? "check cases/billet.toml --set time.end=3"

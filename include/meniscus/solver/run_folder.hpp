@@ -28,6 +28,12 @@ void write_resolved_deck(const Deck& deck, const std::filesystem::path& dir);
 /// Writes DIR/summary.json = { "status": "running", "run_id": … } (a run that dies leaves this behind).
 void write_running_summary(const std::filesystem::path& dir, const std::string& run_id);
 
+/// Refuses (InputError) a restart from DIR/checkpoint.bin, written by run `checkpoint_run` at `checkpoint_time`,
+/// that cannot go on: a stale checkpoint (DIR/summary.json names a later run, which wrote none), a time.end or a
+/// --stop-time (`stop_time` > 0) not after the checkpoint time.
+void check_restart(const std::filesystem::path& dir, const std::string& checkpoint_run, double checkpoint_time,
+                   const Deck& deck, double stop_time);
+
 /// The probe files of a run that continues at output index `first_index`: every DIR/probes/<name>_NNNNNN.csv
 /// with NNNNNN ≥ first_index is removed, and times.csv and the shell-front series keep only their rows before it
 /// (times ≤ `time`). first_index = 0 clears every probe file of an earlier run in a reused folder.
