@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include "meniscus/core/structured_mesh.hpp"
 #include "meniscus/solver/simulation.hpp"
@@ -23,6 +24,7 @@ const double kappa = k / (rho * cp);
 struct Result {
   double surface_temperature;  ///< °C at x = 0 (mean of the face's nodes)
   double boundary_heat;        ///< J per metre of depth
+  std::vector<double> flux, conductance, node_temperature;  ///< the contact's output fields, per contact node
 };
 
 Result run(const ContactConfig& contact, double end) {
@@ -41,7 +43,10 @@ Result run(const ContactConfig& contact, double end) {
   const Model& m = sim.model();
   for (int i = 0; i < m.num_nodes; ++i)
     if (m.x[i * 3] == 0.0) t += m.T[i], ++n;
-  return {t / n, sum.energy.boundary_heat};
+  Result r{t / n, sum.energy.boundary_heat, {}, {}, {}};
+  sim.contacts().front().surface_heat(m, sim.time(), r.flux, r.conductance);
+  for (int node : sim.contacts().front().nodes()) r.node_temperature.push_back(m.T[node]);
+  return r;
 }
 
 ContactConfig mold_at_a_distance() {
@@ -61,6 +66,12 @@ TEST(PrescribedHeat, ConstantFluxFollowsTheSemiInfiniteSolution) {
   // Measured: 0.008 °C off a 95 °C drop with 0.1 mm cells (the lumped surface node); 1e-3 of the drop allowed.
   EXPECT_NEAR(r.surface_temperature, exact, 1e-3 * (T0 - exact)) << "exact " << exact;
   EXPECT_NEAR(r.boundary_heat, -q * H * t, 1e-9 * q * H * t);
+  // The heat_flux output is the prescribed flux at every contact node; no conductance without a mold temperature.
+  ASSERT_EQ(r.flux.size(), 2u);
+  for (std::size_t i = 0; i < r.flux.size(); ++i) {
+    EXPECT_EQ(r.flux[i], q);
+    EXPECT_EQ(r.conductance[i], 0.0);
+  }
 }
 
 TEST(PrescribedHeat, ConstantCoefficientFollowsTheSemiInfiniteSolution) {
@@ -77,6 +88,12 @@ TEST(PrescribedHeat, ConstantCoefficientFollowsTheSemiInfiniteSolution) {
   // final and at the initial surface temperature.
   EXPECT_LT(-r.boundary_heat, h * H * t * (T0 - tm));
   EXPECT_GT(-r.boundary_heat, h * H * t * (r.surface_temperature - tm));
+  // The outputs: the prescribed coefficient, and q = h (T − T_mold) out of the strand at each node.
+  ASSERT_EQ(r.flux.size(), 2u);
+  for (std::size_t i = 0; i < r.flux.size(); ++i) {
+    EXPECT_EQ(r.conductance[i], h);
+    EXPECT_DOUBLE_EQ(r.flux[i], h * (r.node_temperature[i] - tm));
+  }
 }
 
 }  // namespace

@@ -175,6 +175,35 @@ TEST(ResultsWriter, XdmfIsWellFormedAndResolves) {
   }
 }
 
+TEST(ResultsWriter, NoStepsNoIndexAndSixComponentFieldsAlsoAsColumns) {
+  const auto comm = Communicator::world();
+  const Mesh m = unit_mesh("unit_square.geo", 2);
+  const auto dir = fresh_dir("no_steps", comm);
+  {
+    ResultsWriter w(dir, m, comm);
+  }  // closed without a step: an empty temporal collection crashes ParaView's legacy reader
+  comm.barrier();
+  EXPECT_TRUE(fs::exists(dir / "results.h5"));
+  EXPECT_FALSE(fs::exists(dir / "results.xdmf"));
+  const auto dir2 = fresh_dir("columns", comm);
+  {
+    ResultsWriter w(dir2, m, comm);
+    write(w, 0.5, step_data(m, 1.0));
+  }
+  comm.barrier();
+  // The 1-D component datasets hold the columns of the E × 6 one, and the index points at them.
+  const auto whole = read_dataset(dir2 / "results.h5", "/steps/000000/stress");
+  const char* names[] = {"xx", "yy", "zz", "yz", "xz", "xy"};
+  for (int c = 0; c < 6; ++c) {
+    const auto col = read_dataset(dir2 / "results.h5", std::string("/steps/000000/stress_") + names[c]);
+    ASSERT_EQ(col.values.size() * 6, whole.values.size());
+    for (std::size_t r = 0; r < col.values.size(); ++r) EXPECT_EQ(col.values[r], whole.values[r * 6 + c]);
+  }
+  const std::string xml = slurp(dir2 / "results.xdmf");
+  EXPECT_EQ(xml.find("HyperSlab"), std::string::npos);
+  EXPECT_NE(xml.find("results.h5:/steps/000000/stress_xy"), std::string::npos);
+}
+
 TEST(ResultsWriter, RejectsMisSizedFields) {
   const auto comm = Communicator::world();
   const Mesh m = unit_mesh("unit_square.geo", 2);
