@@ -233,32 +233,42 @@ void MoldContact::add_forces(const Model& m, double t, double dt, std::vector<do
 }
 
 double MoldContact::conductance_at(std::size_t i, double ts, double tm, double t) const {
-  switch (heat_mode_) {
-    case ContactHeat::coefficient: return heat_coefficient_(t);
-    case ContactHeat::flux: return 0.0;  // not used: the flux itself is prescribed
-    case ContactHeat::gap_law: break;
-  }
-  return conductance_(gap_[i], ts, tm);
+  return heat_mode_ == ContactHeat::coefficient ? heat_coefficient_(t) : conductance_(gap_[i], ts, tm);
 }
 
 double MoldContact::add_heat(const Model& m, double t, std::vector<double>& heat) const {
+  // The heat mode is chosen once per call, not per node.
   double total = 0.0;
-  if (heat_mode_ == ContactHeat::flux) {
-    const double q_out = heat_flux_(t);
-    for (std::size_t i = 0; i < nodes_.size(); ++i) {
-      const double q = -q_out * area_[i];
-      heat[nodes_[i]] += q;
-      total += q;
+  switch (heat_mode_) {
+    case ContactHeat::flux: {
+      const double q_out = heat_flux_(t);
+      for (std::size_t i = 0; i < nodes_.size(); ++i) {
+        const double q = -q_out * area_[i];
+        heat[nodes_[i]] += q;
+        total += q;
+      }
+      break;
     }
-    return total;
-  }
-  const double tm = mold_temperature_(t);
-  for (std::size_t i = 0; i < nodes_.size(); ++i) {
-    const int node = nodes_[i];
-    const double ts = m.T[node];
-    const double q = conductance_at(i, ts, tm, t) * (tm - ts) * area_[i];
-    heat[node] += q;
-    total += q;
+    case ContactHeat::coefficient: {
+      const double tm = mold_temperature_(t), h = heat_coefficient_(t);
+      for (std::size_t i = 0; i < nodes_.size(); ++i) {
+        const double q = h * (tm - m.T[nodes_[i]]) * area_[i];
+        heat[nodes_[i]] += q;
+        total += q;
+      }
+      break;
+    }
+    case ContactHeat::gap_law: {
+      const double tm = mold_temperature_(t);
+      for (std::size_t i = 0; i < nodes_.size(); ++i) {
+        const int node = nodes_[i];
+        const double ts = m.T[node];
+        const double q = conductance_(gap_[i], ts, tm) * (tm - ts) * area_[i];
+        heat[node] += q;
+        total += q;
+      }
+      break;
+    }
   }
   return total;
 }

@@ -104,7 +104,8 @@ class MoldContact {
   Table1D mold_temperature_;
   ContactHeat heat_mode_ = ContactHeat::gap_law;
   Table1D heat_flux_, heat_coefficient_;  ///< the prescribed profiles (heat_mode_ flux / coefficient)
-  /// W/(m² K) and W/m² out of the strand at node i (strand temperature ts, mold tm, time t).
+  /// The conductance at node i, W/(m² K) (strand temperature ts, mold tm, time t): the gap law or the prescribed
+  /// coefficient (a prescribed flux has none).
   double conductance_at(std::size_t i, double ts, double tm, double t) const;
   double friction_ = 0.1, penalty_scale_ = 1.0;
   int dim_ = 2;
