@@ -228,11 +228,13 @@ constexpr KeyDescriptor schema[] = {
 
   // ------------------------------------------------------------------ time control
   {"time", K::section, N::required, "", "", any, "", "Time control of the explicit integration."},
-  {"time.end", K::real, N::required, "", "s", positive, "", "End time."},
+  {"time.end", K::real, N::required, "", "s", positive, "",
+   "End time. Set by `--set time.end=T`, output times after T are dropped with a note (in the deck, an error)."},
   {"time.target_dt", K::time_table, N::optional, "0.0", "s", non_negative, "",
    "When > 0, variable mass scaling raises nodal masses so that the mechanical step reaches this. A table "
    "`{ t = [...], value = [...] }` (linear in simulated time, all values > 0) lets the step grow as the solid "
-   "takes over, e.g. small while a nearly all-liquid slice holds no strain energy (see docs/billet.md)."},
+   "takes over, e.g. small while a nearly all-liquid slice holds no strain energy (see docs/billet.md). A target "
+   "above a tenth of time.end is refused (inertia would set the stresses)."},
   {"time.fixed_dt", K::real, N::optional, "0.0", "s", non_negative, "",
    "When > 0, forces this step without mass scaling; refused above the stable limit. Exclusive with target_dt."},
   {"time.mass_scaling_interval", K::integer, N::optional, "100", "steps", at_least(1), "",
