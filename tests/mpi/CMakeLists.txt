@@ -16,6 +16,7 @@ meniscus_rank_test(mpi_rank_invariance_weiner_boley_3d ${PROJECT_SOURCE_DIR}/cas
 # The billet octant with mold contact, friction, gap heat and the skew mirror plane.
 meniscus_rank_test(mpi_rank_invariance_billet ${PROJECT_SOURCE_DIR}/cases/billet.toml
                    --set time.end=0.1 --set "output.times=[0.05,0.1]")
+set_property(TEST mpi_rank_invariance_billet PROPERTY ENVIRONMENT RANK_CONTINUE=1)
 
 # Repartitioning from the state (parallel.rebalance_interval, solid_cell_weight, weighted restart) keeps the bits.
 add_test(NAME mpi_rebalance_billet

@@ -24,4 +24,13 @@ mpirun --oversubscribe -n 2 "$meniscus" run "$deck" -q -o "$work/second" --resta
   { cat "$work/second.log"; exit 1; }
 # The restarted run writes the outputs after the restart time: compare its last step with the 1-rank run's.
 "$compare" "$work/np1/results.h5" "$work/second/results.h5" "$tol" last
+# RANK_CONTINUE=1: the same restart in the first run's own folder continues its results.h5, whose every step
+# (before and after the restart) must then have the 1-rank run's bits.
+if [ "${RANK_CONTINUE:-0}" = 1 ]; then
+  cp -r "$work/first" "$work/continued"
+  mpirun --oversubscribe -n 2 "$meniscus" run "$deck" -q -o "$work/continued" --restart "$work/continued" "$@" \
+    > "$work/continued.log" 2>&1 || { cat "$work/continued.log"; exit 1; }
+  "$compare" "$work/np1/results.h5" "$work/continued/results.h5" "$tol"
+  echo "a 3 -> 2 rank restart continued in its own folder has every step of the 1-rank run"
+fi
 echo "rank invariance: 1, 2, 3, 4 ranks and a 3 -> 2 rank restart agree (tolerance $tol)"
