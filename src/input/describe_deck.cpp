@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// describe_deck: the resolved deck echoed as TOML at run start, every default and generated table included.
+// describe_deck: the resolved deck as TOML, every default and generated table included (DIR/deck.resolved.toml).
 //
 // The echo is itself a valid deck (the generated enthalpy, liquid fraction and thermal strain tables appear as
 // the explicit alternatives `enthalpy` and `thermal_strain`), so a run can be reproduced from its log; the
