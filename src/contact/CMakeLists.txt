@@ -5,4 +5,4 @@ add_library(meniscus_contact STATIC
   mold_contact.cpp)
 target_include_directories(meniscus_contact PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(meniscus_contact PUBLIC meniscus_model meniscus_mesh meniscus_core
-                      PRIVATE meniscus_warnings)
+                      PRIVATE fmt::fmt meniscus_warnings)

@@ -36,6 +36,8 @@
 namespace meniscus {
 
 struct RunSummary {
+  std::string run_id;
+  std::vector<std::string> warnings;  ///< set-up warnings (RunOptions::warnings)
   long steps = 0;
   double end_time = 0.0, wall_s = 0.0, ns_per_element_step = 0.0, peak_rss_mb = 0.0;
   int elements = 0, nodes = 0, dofs = 0, ranks = 1;
@@ -51,6 +53,7 @@ struct RunOptions {
   std::filesystem::path restart_dir;      ///< non-empty: continue from DIR/checkpoint.bin
   bool progress = true;                   ///< progress lines on stdout
   double stop_time = -1.0;                ///< < 0: deck end time; else stop (and checkpoint) here
+  std::vector<std::string> warnings{};    ///< set-up warnings to record in summary.json
 };
 
 class Simulation {
@@ -65,6 +68,9 @@ class Simulation {
   void step(double t_land = unlimited);
   /// The whole run: outputs, probes, progress, checkpoints, summary.json. Returns the summary (run.cpp).
   RunSummary run(const RunOptions& options);
+  /// After initialize(): what the run checks before its first step (preflight.cpp): every probe point lies in
+  /// the mesh (InputError), a fixed step is within the stability limits (NumericalError). Collective.
+  void check_before_first_step() const;
 
   const Model& model() const { return model_; }
   Model& model() { return model_; }
@@ -87,8 +93,12 @@ class Simulation {
   void plan_output() { output_rows_.plan(comm_, dist_, mesh_); }
   const OutputRows& output_rows() const { return output_rows_; }
 
-  void write_checkpoint(const std::filesystem::path& file) const;  ///< checkpoint.cpp
+  /// Checkpoints carry the run id and the model's identity (checkpoint_identity.hpp); read_checkpoint refuses one
+  /// of another mesh or model (InputError naming what differs) and takes its run id (checkpoint.cpp).
+  void write_checkpoint(const std::filesystem::path& file) const;
   void read_checkpoint(const std::filesystem::path& file);
+  const std::string& run_id() const { return run_id_; }
+  void set_run_id(std::string id) { run_id_ = std::move(id); }
 
   /// Repartitions from the current state, each cell weighted by parallel.solid_cell_weight when some node is
   /// below the liquidus (else 1), and moves the state there through a checkpoint at `scratch` (removed
@@ -144,6 +154,7 @@ class Simulation {
   double initial_limit_ = unlimited;  ///< mechanical limit at t = 0 with every cell active (skip_liquid ignored)
   StableStep initial_local_;          ///< this rank's candidate for it
   std::vector<double> tie_momentum_;  ///< scratch of the mass-scaling pass, per tie
+  std::string run_id_;                ///< identity of this run and of its checkpoints (run_folder.hpp)
 };
 
 }  // namespace meniscus
