@@ -5,12 +5,13 @@ set -euo pipefail
 
 packages=(
   build-essential cmake ninja-build pkg-config   # toolchain
-  libeigen3-dev                                  # small dense tensors
+  libeigen3-dev                                  # small dense tensors, sparse matrices
   libopenmpi-dev openmpi-bin                     # MPI
   libmetis-dev                                   # graph partitioning
   libhdf5-openmpi-dev                            # parallel HDF5 output
   libgmsh-dev gmsh                               # mesh reading / on-the-fly meshing
   libgsl-dev                                     # root finding, erf (reference solutions)
+  libsuitesparse-dev                             # CHOLMOD, UMFPACK: the implicit mode's sparse direct solvers
   libgtest-dev libgmock-dev                      # unit tests
   libbenchmark-dev                               # micro-benchmarks
   libtomlplusplus-dev                            # TOML decks with line/column errors
@@ -18,7 +19,10 @@ packages=(
   libfmt-dev                                     # formatting
   clang-14 libclang-rt-14-dev                    # libFuzzer for the fuzz preset (tests/fuzz); GCC has none
   python3 python3-numpy python3-matplotlib python3-h5py   # plotting and study scripts
+  python3-meshio                                 # the test that meshio reads every field of results.xdmf
 )
+# Optional, not installed here: python3-paraview (about 540 MB with its libraries). Where pvpython exists, ctest
+# also checks that ParaView's XDMF readers read every field (cli_viewers_paraview).
 
 missing=()
 for p in "${packages[@]}"; do

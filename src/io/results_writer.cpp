@@ -175,9 +175,14 @@ class OutputFile {
   hid_t id_ = -1, transfer_ = -1;
 };
 
+void write_fixed_string_attribute(hid_t loc, const char* name, const std::string& value);
+
 /// Creates dataset `name` of global_rows × components (1-D when components == 1) and writes this rank's rows.
+/// `center` ("node" | "cell"), if given, is stored as the dataset's attribute of that name (a continued run reads
+/// it back; the row count alone is ambiguous when a mesh has as many nodes as cells).
 void write_rows(hid_t loc, const std::string& name, hid_t file_type, hid_t mem_type, const void* data,
-                std::int64_t global_rows, const RowRange& rows, int components, hid_t transfer) {
+                std::int64_t global_rows, const RowRange& rows, int components, hid_t transfer,
+                const char* center = nullptr) {
   const int rank = components == 1 ? 1 : 2;
   const hsize_t dims[2] = {static_cast<hsize_t>(global_rows), static_cast<hsize_t>(components)};
   const Handle file_space(check(H5Screate_simple(rank, dims, nullptr), "H5Screate_simple"));
@@ -194,12 +199,23 @@ void write_rows(hid_t loc, const std::string& name, hid_t file_type, hid_t mem_t
   }
   static const double dummy = 0.0;  // HDF5 wants a non-null buffer even for an empty selection
   check_status(H5Dwrite(dataset, mem_type, mem_space, file_space, transfer, data ? data : &dummy), name.c_str());
+  if (center) write_fixed_string_attribute(dataset, "center", center);
 }
 
 void write_scalar_attribute(hid_t loc, const char* name, double value) {
   const Handle space(check(H5Screate(H5S_SCALAR), "H5Screate"));
   const Handle attr(check(H5Acreate2(loc, name, H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT), name));
   check_status(H5Awrite(attr, H5T_NATIVE_DOUBLE, &value), name);
+}
+
+/// A scalar fixed-length string attribute: stored in the object header itself, so that it reads the same through
+/// the index's external links as in its own file (a variable-length one lives in the file's global heap).
+void write_fixed_string_attribute(hid_t loc, const char* name, const std::string& value) {
+  const Handle type(check(H5Tcopy(H5T_C_S1), "H5Tcopy"));
+  check_status(H5Tset_size(type, value.size()), "H5Tset_size");
+  const Handle space(check(H5Screate(H5S_SCALAR), "H5Screate"));
+  const Handle attr(check(H5Acreate2(loc, name, type, space, H5P_DEFAULT, H5P_DEFAULT), name));
+  check_status(H5Awrite(attr, type, value.data()), name);
 }
 
 /// A 1-D attribute of variable-length UTF-8 strings (h5py and h5dump read it as a list of str).
@@ -238,7 +254,7 @@ void check_fields(std::span<const FieldView> fields, std::int64_t rows, std::int
 }  // namespace
 
 ResultsWriter::ResultsWriter(const std::filesystem::path& dir, const Mesh& mesh, const Communicator& comm,
-                             const OutputPartition& partition)
+                             const OutputPartition& partition, double continue_after)
     : dir_(dir), comm_(comm), kind_(mesh.kind), local_nodes_(mesh.num_nodes()), local_cells_(mesh.num_cells()) {
   for (const auto& b : mesh.blocks) block_names_.push_back(b.name);
   nodes_ = resolve(partition.nodes, mesh.num_nodes(), comm_);
@@ -260,6 +276,11 @@ ResultsWriter::ResultsWriter(const std::filesystem::path& dir, const Mesh& mesh,
   if (partition.mesh_is_global && (global_nodes_ != mesh.num_nodes() || global_cells_ != mesh.num_cells()))
     throw std::invalid_argument("results: the ranks' slabs do not cover the global mesh");
 
+  // A restart in its own folder continues the results there (results_continue.cpp).
+  if (continue_after >= 0.0 && std::filesystem::exists(dir_ / "results.h5")) {
+    continue_existing(continue_after);
+    return;
+  }
   // The folders, and no stale index or step file of an earlier run in the same folder (a later output of that
   // run would otherwise sit next to ours, unlinked but confusing).
   std::string problem;
@@ -354,7 +375,7 @@ void ResultsWriter::write_step(double time, std::span<const FieldView> node_fiel
   check_fields(cell_fields, cells_.count, local_cells_, "cell", names);
 
   const std::string name = step_name(steps_.size());
-  StepInfo step{time, "/steps/" + name, {}};
+  StepInfo step{time, "/steps/" + name, fmt::format("{}/{}.h5", data_folder, name), {}};
   const std::filesystem::path file_name = dir_ / data_folder / (name + ".h5");
   // A field of every mesh row holds the slab from the slab's offset; a field of the slab's rows from row 0.
   auto first_value = [](const FieldView& f, std::int64_t slab_rows, std::int64_t offset) {
@@ -368,16 +389,30 @@ void ResultsWriter::write_step(double time, std::span<const FieldView> node_fiel
     {  // the root group closed before the file (the MPI-IO driver refuses to close a file with open objects)
       const Handle root(check(H5Gopen2(file.id(), "/", H5P_DEFAULT), "H5Gopen2"));
       write_scalar_attribute(root, "time", time);
-      for (const auto& f : node_fields) {
-        write_rows(root, std::string(f.name), H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE,
-                   first_value(f, nodes_.count, node_offset_), global_nodes_, nodes_, f.components, file.transfer());
-        step.fields.push_back({std::string(f.name), f.components, false});
-      }
-      for (const auto& f : cell_fields) {
-        write_rows(root, std::string(f.name), H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE,
-                   first_value(f, cells_.count, cell_offset_), global_cells_, cells_, f.components, file.transfer());
-        step.fields.push_back({std::string(f.name), f.components, true});
-      }
+      // A 6-component field is also written as six 1-D datasets <name>_xx … <name>_xy (field_view.hpp), which
+      // every XDMF reader takes as scalars: ParaView's Xdmf3 readers skip HyperSlab items, meshio cannot read
+      // them, and a 6-component attribute would be labelled XX YY ZZ XY YZ XZ, not in our Voigt order.
+      std::vector<double> column;
+      auto write_field = [&](const FieldView& f, bool on_cells) {
+        const std::int64_t rows = on_cells ? cells_.count : nodes_.count;
+        const std::int64_t global = on_cells ? global_cells_ : global_nodes_;
+        const RowRange& range = on_cells ? cells_ : nodes_;
+        const char* center = on_cells ? "cell" : "node";
+        const double* first = first_value(f, rows, on_cells ? cell_offset_ : node_offset_);
+        write_rows(root, std::string(f.name), H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, first, global, range, f.components,
+                   file.transfer(), center);
+        step.fields.push_back({std::string(f.name), f.components, on_cells});
+        if (f.components != 6) return;
+        const std::vector<std::string> names = component_names(f.name, 6);
+        for (int c = 0; c < 6; ++c) {
+          column.resize(static_cast<std::size_t>(std::max<std::int64_t>(rows, 0)));
+          for (std::int64_t r = 0; r < rows; ++r) column[static_cast<std::size_t>(r)] = first[r * 6 + c];
+          write_rows(root, names[c], H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, column.data(), global, range, 1,
+                     file.transfer(), center);
+        }
+      };
+      for (const auto& f : node_fields) write_field(f, false);
+      for (const auto& f : cell_fields) write_field(f, true);
     }
     file.close();
   } catch (const OutputError& e) {
@@ -436,10 +471,12 @@ void ResultsWriter::write_index() const {
 void ResultsWriter::close() { closed_ = true; }
 
 void ResultsWriter::write_xdmf() const {
+  // An index without steps is never written: ParaView's legacy XDMF reader crashes on an empty collection.
+  if (steps_.empty()) return;
   std::string problem;
   if (comm_.is_root()) {
     try {
-      XdmfMesh mesh{"results.h5", kind_, global_nodes_, global_cells_};
+      XdmfMesh mesh{fmt::format("{}/mesh.h5", data_folder), kind_, global_nodes_, global_cells_};
       write_xdmf_file(dir_ / "results.xdmf", mesh, steps_);
     } catch (const std::exception& e) {
       problem = e.what();

@@ -12,34 +12,32 @@
 namespace meniscus {
 namespace {
 
-std::string hdf_item(const XdmfMesh& m, std::int64_t rows, int components, const char* type, int precision,
+/// `file`:`path` as an HDF data item; `file` is relative to the .xdmf.
+std::string hdf_item(const std::string& file, std::int64_t rows, int components, const char* type, int precision,
                      const std::string& path) {
   const std::string dims = components == 1 ? fmt::format("{}", rows) : fmt::format("{} {}", rows, components);
   return fmt::format(R"(<DataItem Dimensions="{}" NumberType="{}" Precision="{}" Format="HDF">{}:{}</DataItem>)",
-                     dims, type, precision, m.h5_name, path);
+                     dims, type, precision, file, path);
 }
 
-void write_attribute(std::ostream& out, const XdmfMesh& m, const std::string& group,
+/// A step's fields: in its own file (StepInfo::file, datasets at its root) or in the group of the mesh's file.
+void write_attribute(std::ostream& out, const XdmfMesh& m, const ResultsWriter::StepInfo& s,
                      const ResultsWriter::FieldInfo& f) {
   const char* center = f.on_cells ? "Cell" : "Node";
   const std::int64_t rows = f.on_cells ? m.cells : m.nodes;
+  const std::string file = s.file.empty() ? m.h5_name : s.file, group = s.file.empty() ? s.group : "";
   const std::string path = group + "/" + f.name;
   constexpr const char* indent = "        ";
-  if (f.components == 6) {  // one Scalar per Voigt component, cut out of the rows × 6 dataset
-    const char* names[] = {"xx", "yy", "zz", "yz", "xz", "xy"};
-    for (int c = 0; c < 6; ++c) {
-      out << indent
-          << fmt::format(R"(<Attribute Name="{}_{}" AttributeType="Scalar" Center="{}">)", f.name, names[c], center)
-          << "\n" << indent << fmt::format(R"(  <DataItem ItemType="HyperSlab" Dimensions="{} 1" Type="HyperSlab">)", rows)
-          << "\n" << indent << fmt::format(R"(    <DataItem Dimensions="3 2" Format="XML">0 {} 1 1 {} 1</DataItem>)", c, rows)
-          << "\n" << indent << "    " << hdf_item(m, rows, 6, "Float", 8, path) << "\n"
-          << indent << "  </DataItem>\n" << indent << "</Attribute>\n";
-    }
+  if (f.components == 6) {  // one Scalar per Voigt component, each its own 1-D dataset (results_writer.cpp)
+    for (const std::string& name : component_names(f.name, 6))
+      out << indent << fmt::format(R"(<Attribute Name="{}" AttributeType="Scalar" Center="{}">)", name, center)
+          << "\n" << indent << "  " << hdf_item(file, rows, 1, "Float", 8, group + "/" + name) << "\n"
+          << indent << "</Attribute>\n";
     return;
   }
   const char* type = f.components == 1 ? "Scalar" : f.components == 3 ? "Vector" : "Matrix";
   out << indent << fmt::format(R"(<Attribute Name="{}" AttributeType="{}" Center="{}">)", f.name, type, center)
-      << "\n" << indent << "  " << hdf_item(m, rows, f.components, "Float", 8, path) << "\n"
+      << "\n" << indent << "  " << hdf_item(file, rows, f.components, "Float", 8, path) << "\n"
       << indent << "</Attribute>\n";
 }
 
@@ -60,15 +58,15 @@ void write_xdmf_file(const std::filesystem::path& file, const XdmfMesh& m,
           << fmt::format("        <Time Value=\"{:.17g}\"/>\n", s.time)
           << fmt::format("        <Topology TopologyType=\"{}\" NumberOfElements=\"{}\" NodesPerElement=\"{}\">\n",
                          topology, m.cells, npc)
-          << "          " << hdf_item(m, m.cells, npc, "Int", 8, "/mesh/connectivity") << "\n"
+          << "          " << hdf_item(m.h5_name, m.cells, npc, "Int", 8, "/mesh/connectivity") << "\n"
           << "        </Topology>\n"
           << "        <Geometry GeometryType=\"XYZ\">\n"
-          << "          " << hdf_item(m, m.nodes, 3, "Float", 8, "/mesh/coordinates") << "\n"
+          << "          " << hdf_item(m.h5_name, m.nodes, 3, "Float", 8, "/mesh/coordinates") << "\n"
           << "        </Geometry>\n"
           << "        <Attribute Name=\"block_id\" AttributeType=\"Scalar\" Center=\"Cell\">\n"
-          << "          " << hdf_item(m, m.cells, 1, "Int", 4, "/mesh/block_id") << "\n"
+          << "          " << hdf_item(m.h5_name, m.cells, 1, "Int", 4, "/mesh/block_id") << "\n"
           << "        </Attribute>\n";
-      for (const auto& f : s.fields) write_attribute(out, m, s.group, f);
+      for (const auto& f : s.fields) write_attribute(out, m, s, f);
       out << "      </Grid>\n";
     }
     out << "    </Grid>\n  </Domain>\n</Xdmf>\n";

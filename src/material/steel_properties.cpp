@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Steel property functions and tables (steel-properties.md §5; equations in the header).
+// Steel property functions and tables (docs/materials.md; equations in the header).
 #include "meniscus/material/steel_properties.hpp"
 
 #include <algorithm>
@@ -91,19 +91,6 @@ double steel_thermal_strain(double t, double reference, const PhaseModel& m) {
   const double rho_t = steel_density(ts, m.carbon, steel_phase_fractions(m, ts));
   const double rho_ref = steel_density(tr, m.carbon, steel_phase_fractions(m, tr));
   return std::cbrt(rho_ref / rho_t) - 1.0;
-}
-
-bool apply_steel_grade(std::string_view grade, MaterialConfig& m) {
-  if (grade == "paper_0.27C") {
-    m.model = MaterialModel::steel;
-    m.steel.carbon = 0.27;
-    m.thermal.liquidus = 1500.7;
-    m.thermal.solidus = 1411.79;
-    m.thermal.density = steel_density_default;
-    m.thermal.latent_heat = steel_latent_heat;
-    return true;
-  }
-  return false;
 }
 
 void resolve_steel_tables(MaterialConfig& m) {

@@ -1,8 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "meniscus/mesh/mesh_fingerprint.hpp"
 
-#include <fmt/format.h>
-
 #include "meniscus/core/hash.hpp"
 
 namespace meniscus {
@@ -18,10 +16,6 @@ std::uint64_t mesh_fingerprint(const Mesh& mesh) {
   h.add_value(static_cast<std::uint64_t>(mesh.node_sets.size()));
   for (const NodeSet& s : mesh.node_sets) h.add_text(s.name), h.add_array(s.nodes);
   return h.value();
-}
-
-std::string describe_fingerprint(std::uint64_t fingerprint, std::int64_t nodes, std::int64_t cells) {
-  return fmt::format("{:016x} ({} nodes, {} cells)", fingerprint, nodes, cells);
 }
 
 }  // namespace meniscus

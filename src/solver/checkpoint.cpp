@@ -3,10 +3,10 @@
 // on restart every rank reads it and takes its own rows, so a checkpoint written by N ranks restarts on M.
 // Values are raw doubles (native endianness): a restart continues bit for bit.
 //
-// Format 5, in order:
-//   "MNSCKPT5"
-//   the mesh fingerprint (u64) with the node and cell counts (i64 each)   — a restart on another mesh is refused
-//   the deck echo (u64 length + describe_deck text)                        — and one with other physics keys
+// Format 6, in order:
+//   "MNSCKPT6"
+//   the run's identity (u64 length + CheckpointIdentity::serialize(): run id, mesh hash with the node and cell
+//     counts, the model part of the resolved deck) — a restart on another mesh or model is refused, naming it
 //   the scalars (time, steps, step limits, energy audit, out-of-plane DOF)
 //   ties (u64 count, then force and mass per tie)
 //   nodes, then per block its cells and material states, then per contact its head and node rows: each an array
@@ -27,25 +27,18 @@
 
 #include "meniscus/core/error.hpp"
 #include "meniscus/core/hash.hpp"
-#include "meniscus/input/deck_diff.hpp"
-#include "meniscus/input/parse_deck.hpp"
 #include "meniscus/io/durable_file.hpp"
-#include "meniscus/mesh/mesh_fingerprint.hpp"
 #include "meniscus/parallel/distribution.hpp"
+#include "meniscus/solver/checkpoint_identity.hpp"
 #include "meniscus/solver/simulation.hpp"
 
 namespace meniscus {
 namespace {
 
-constexpr char magic[8] = {'M', 'N', 'S', 'C', 'K', 'P', 'T', '5'};
+constexpr char magic[8] = {'M', 'N', 'S', 'C', 'K', 'P', 'T', '6'};
 constexpr int node_row = 15;  // u v a f (3 each), mass, T, H
 constexpr int cell_row = 10;  // stress (6), λ, μ, scaled density, liquid
-constexpr std::size_t max_deck_echo = 64u << 20;  // bytes; far above any deck, far below a bad length's harm
-
-struct MeshHead {
-  std::uint64_t fingerprint;
-  std::int64_t nodes, cells;
-};
+constexpr std::size_t max_identity = 64u << 20;  // bytes; far above any deck, far below a bad length's harm
 
 /// Every double the step carries from one increment to the next. No bool and no padding-sensitive member: a
 /// damaged file can put any bits here without undefined behaviour (out_of_plane.active comes from the deck).
@@ -206,18 +199,18 @@ void Simulation::write_checkpoint(const std::filesystem::path& file) const {
     try {
       const OutOfPlane& op = m.out_of_plane;
       const Scalars sc{time_, dt_prev_, dt_nominal_, steps_, steps_since_scaling_, thermal_substeps_, enthalpy0_,
-                       ke_checkpoint_, added_mass_ratio_, initial_limit_, mech_limit_.dt, thermal_limit_.dt, sums_.gps_force,
-                       sums_.gps_stiffness, energy_, op.strain, op.rate, op.acceleration, op.mass, op.stiffness, op.force};
-      const MeshHead mh{mesh_fingerprint(mesh_), mesh_.num_nodes(), mesh_.num_cells()};
-      const std::string echo = describe_deck(deck_);
+                       ke_checkpoint_, energy_.added_mass_ratio, initial_limit_, mech_limit_.dt, thermal_limit_.dt,
+                       totals_.out_of_plane_force, totals_.out_of_plane_stiffness, energy_, op.strain, op.rate,
+                       op.acceleration, op.mass, op.stiffness, op.force};
+      const std::string identity = checkpoint_identity(deck_, mesh_, run_id_).serialize();
       Out os{AtomicFile(file), {}};
       os.bytes(magic, sizeof magic);
-      os.put(mh);
-      os.put(static_cast<std::uint64_t>(echo.size()));
-      os.bytes(echo.data(), echo.size());
+      os.put(static_cast<std::uint64_t>(identity.size()));
+      os.bytes(identity.data(), identity.size());
       os.put(sc);
-      os.put(static_cast<std::uint64_t>(tie_force_.size()));
-      for (std::size_t k = 0; k < tie_force_.size(); ++k) os.put(tie_force_[k]), os.put(tie_mass_[k]);
+      const std::vector<double>& tie_force = totals_.tie_force;
+      os.put(static_cast<std::uint64_t>(tie_force.size()));
+      for (std::size_t k = 0; k < tie_force.size(); ++k) os.put(tie_force[k]), os.put(masses_.tie_mass[k]);
       os.array(nodes);
       for (std::size_t b = 0; b < cells.size(); ++b) os.array(cells[b]), os.array(states[b]);
       os.put(static_cast<std::uint64_t>(contacts_.size()));
@@ -246,27 +239,21 @@ void Simulation::read_checkpoint(const std::filesystem::path& file) {
   verify_checksum(in.is, in.name, size);
   in.left = size - sizeof magic - sizeof(std::uint64_t);
 
-  // Same mesh, same physics: refused up front, naming what differs.
-  MeshHead mh{};
-  in.get(mh);
-  const std::uint64_t fingerprint = mesh_fingerprint(mesh_);
-  if (mh.fingerprint != fingerprint)
-    throw InputError(fmt::format("{}: checkpoint written for another mesh: mesh fingerprint {} there, {} here",
-                                 in.name, describe_fingerprint(mh.fingerprint, mh.nodes, mh.cells),
-                                 describe_fingerprint(fingerprint, mesh_.num_nodes(), mesh_.num_cells())));
-  std::uint64_t echo_size = 0;
-  in.get(echo_size);
-  if (echo_size > std::min<std::uint64_t>(in.left, max_deck_echo)) in.truncated();
-  std::string echo(echo_size, '\0');
-  in.bytes(echo.data(), echo_size);
-  if (const auto diff = restart_deck_differences(echo, describe_deck(deck_)); !diff.empty()) {
-    std::string list;
-    for (std::size_t k = 0; k < diff.size() && k < 12; ++k) list += "\n  " + diff[k];
-    if (diff.size() > 12) list += fmt::format("\n  ... and {} more", diff.size() - 12);
-    throw InputError(fmt::format("{}: checkpoint written with another deck; {} {} (checkpoint → this deck; only "
-                                 "time.end, output, parallel and run-control keys may change on a restart):{}",
-                                 in.name, diff.size(), diff.size() == 1 ? "key differs" : "keys differ", list));
+  // The mesh and the model part of the deck must be those the checkpoint was written with (checkpoint_identity.hpp).
+  std::uint64_t identity_size = 0;
+  in.get(identity_size);
+  if (identity_size > std::min<std::uint64_t>(in.left, max_identity)) in.truncated();
+  std::string identity(identity_size, '\0');
+  in.bytes(identity.data(), identity_size);
+  CheckpointIdentity saved;
+  try {
+    saved = CheckpointIdentity::parse(identity);
+  } catch (const std::exception&) {  // std::stoull on a damaged hash: the checksum held, so another writer's file
+    throw InputError(in.name + ": not a Meniscus checkpoint (its identity cannot be read)");
   }
+  const std::string mismatch = describe_mismatch(saved, checkpoint_identity(deck_, mesh_, saved.run_id));
+  if (!mismatch.empty()) throw InputError(in.name + ": does not match this run: " + mismatch);
+  run_id_ = saved.run_id;
 
   Model& m = model_;
   Scalars sc;
@@ -274,20 +261,21 @@ void Simulation::read_checkpoint(const std::filesystem::path& file) {
   if (!finite_scalars(sc)) throw InputError(in.name + ": checkpoint holds a non-finite or negative time or step count");
   time_ = sc.time, dt_prev_ = sc.dt_prev, dt_nominal_ = sc.dt_nominal, steps_ = sc.steps;
   steps_since_scaling_ = sc.steps_since_scaling, thermal_substeps_ = sc.thermal_substeps;
-  enthalpy0_ = sc.enthalpy0, ke_checkpoint_ = sc.ke_checkpoint, added_mass_ratio_ = sc.added_mass_ratio;
+  enthalpy0_ = sc.enthalpy0, ke_checkpoint_ = sc.ke_checkpoint;
   initial_limit_ = sc.initial_limit;
   mech_limit_.dt = sc.mech_dt, thermal_limit_.dt = sc.thermal_dt;
-  sums_.gps_force = sc.gps_force, sums_.gps_stiffness = sc.gps_stiffness;
+  totals_.out_of_plane_force = sc.gps_force, totals_.out_of_plane_stiffness = sc.gps_stiffness;
   energy_ = sc.energy;
+  energy_.added_mass_ratio = sc.added_mass_ratio;
   OutOfPlane& op = m.out_of_plane;
   op.strain = sc.oop_strain, op.rate = sc.oop_rate, op.acceleration = sc.oop_acceleration;
   op.mass = sc.oop_mass, op.stiffness = sc.oop_stiffness, op.force = sc.oop_force;
   std::uint64_t nt = 0;
   in.get(nt);
   if (nt != m.ties.size()) throw InputError(in.name + ": checkpoint does not match this deck (ties)");
-  tie_force_.resize(nt);
-  tie_mass_.resize(nt);
-  for (std::size_t k = 0; k < nt; ++k) in.get(tie_force_[k]), in.get(tie_mass_[k]);
+  totals_.tie_force.resize(nt);
+  masses_.tie_mass.resize(nt);
+  for (std::size_t k = 0; k < nt; ++k) in.get(totals_.tie_force[k]), in.get(masses_.tie_mass[k]);
   const std::vector<char> nodes = in.array(static_cast<std::uint64_t>(mesh_.num_nodes()) * node_row * 8, "nodes");
   for (int i = 0; i < m.num_nodes; ++i) {
     double r[node_row];

@@ -69,15 +69,22 @@ fault_check_killed() {
   if [[ -e $dir/checkpoint.bin ]]; then
     rm -rf "$dir.R"
     "${FAULT_LAUNCH[@]}" "$MENISCUS" run "$FAULT_DECK" -q "${FAULT_ARGS[@]}" --restart "$dir" -o "$dir.R" \
-      >"$dir.R.out" 2>&1 ||
-      fail "$what: restart from $dir/checkpoint.bin failed: $(tail -3 "$dir.R.out")"
-    "$COMPARE" REF/results.h5 "$dir.R/results.h5" 0 within >"$dir.R.cmp" 2>&1 ||
-      fail "$what: the restart differs from the uninterrupted run: $(cat "$dir.R.cmp")"
-    ckpt=$("$H5_STEPS" times "$dir.R/results.h5" | head -1 | awk '{ printf "%.6g", $2 }')
-    if [[ -z $ckpt ]]; then  # the checkpoint of the finished run: nothing left to compute
+      >"$dir.R.out" 2>&1
+    local rc=$?
+    # The checkpoint of the finished run is refused (exit 2): nothing is left to run from it.
+    if [[ $rc == 2 ]] && grep -q "is not after the checkpoint time $(json_value REF/summary.json end_time) s" "$dir.R.out"; then
       ckpt="the end (nothing left to run)"
-      [[ $(json_value "$dir.R/summary.json" end_time) == $(json_value REF/summary.json end_time) ]] ||
-        fail "$what: the restart wrote no output but did not start at the end time"
+    elif [[ $rc != 0 ]]; then
+      fail "$what: restart from $dir/checkpoint.bin failed: $(tail -3 "$dir.R.out")"
+    else
+      "$COMPARE" REF/results.h5 "$dir.R/results.h5" 0 within >"$dir.R.cmp" 2>&1 ||
+        fail "$what: the restart differs from the uninterrupted run: $(cat "$dir.R.cmp")"
+      ckpt=$("$H5_STEPS" times "$dir.R/results.h5" | head -1 | awk '{ printf "%.6g", $2 }')
+    fi
+    if [[ $ckpt == "the end (nothing left to run)" ]]; then
+      :
+    elif [[ -z $ckpt ]]; then
+      fail "$what: the restart from $dir/checkpoint.bin wrote no output"
     else
       "$COMPARE" REF/results.h5 "$dir.R/results.h5" 0 last >>"$dir.R.cmp" 2>&1 ||
         fail "$what: the restart's last output differs from the uninterrupted run's: $(cat "$dir.R.cmp")"

@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
 # A checkpoint that does not belong to the run is refused before anything is written (exit 2), naming the mismatch:
-#   - another deck: the keys that differ, with both values (checkpoint → this deck);
-#   - another mesh (here the same .geo at another length): both mesh fingerprints and their sizes;
+#   - another deck: the model keys that differ, with both values of the first (checkpoint_identity.hpp);
+#   - another mesh (here the same .geo at another length): both mesh hashes and their sizes;
 #   - a damaged file: one flipped byte, or truncated: the checksum;
-# while the run-control keys a continuation may change (time.end, output.*) are accepted, and the continued run
+# while the keys a continuation may change ([time], [output], [parallel]) are accepted, and the continued run
 # equals the uninterrupted longer run bit for bit.
 # Usage: test_checkpoint_mismatch.sh MENISCUS H5_STEPS SOURCE_DIR WORK_DIR COMPARE [KILL_SO]
 here=$(cd "$(dirname "$0")" && pwd)
@@ -24,15 +24,14 @@ refused() {  # refused WHAT OUT_DIR TEXT [run args]
   expect_in "$dir.err" "$text" "$what"
   [[ -e $dir ]] && fail "$what: wrote $dir/"
 }
-refused "another deck" D1 "material.table1.density: 7500 → 7000" --restart A --set material.table1.density=7000
-expect_in D1.err "checkpoint written with another deck; 1 key differs" "another deck"
-refused "two keys differ" D2 "time.target_dt: 0.0001 → 5e-05" --restart A --set material.table1.density=7000 \
-  --set time.target_dt=5e-5
-expect_in D2.err "2 keys differ" "two keys differ"
-refused "another mesh" D3 "checkpoint written for another mesh: mesh fingerprint" --restart A \
+refused "another deck" D1 "material.table1.density: checkpoint 7500, now 7000" --restart A \
+  --set material.table1.density=7000
+expect_in D1.err "A/checkpoint.bin: does not match this run: the deck differs in 1 key" "another deck"
+refused "two keys differ" D2 "the deck differs in 2 keys: material.table1.conductivity, material.table1.density" \
+  --restart A --set material.table1.density=7000 --set material.table1.conductivity=30
+refused "another mesh" D3 "the mesh differs: the checkpoint's has 602 nodes and 300 cells (hash " --restart A \
   --set mesh.parameters.L=0.02
-expect_in D3.err "(602 nodes, 300 cells) there, " "another mesh"
-expect_in D3.err "(402 nodes, 200 cells) here" "another mesh"
+expect_in D3.err "this run's 402 nodes and 200 cells (hash " "another mesh"
 
 mkdir -p FLIP TRUNC
 size=$(stat -c %s A/checkpoint.bin)

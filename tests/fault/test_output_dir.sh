@@ -26,8 +26,8 @@ refused() {
   [[ -s out.log ]] && fail "$what: the run printed progress before refusing: $(head -3 out.log)"
 }
 if [[ $ro != none ]]; then
-  refused "read-only output folder ($ro)" RO "the output folder RO is not writable"
-  refused "new folder in a read-only one ($ro)" RO/new/deeper "cannot create the output folder RO/new/deeper"
+  refused "read-only output folder ($ro)" RO "-o RO: cannot write into RO ("
+  refused "new folder in a read-only one ($ro)" RO/new/deeper "-o RO/new/deeper: cannot create RO/new/deeper: $(pwd)/RO is not writable"
   [[ -e RO/new ]] && fail "RO/new was created"
   [[ $ro == mount ]] && umount RO
   [[ $ro == chmod ]] && chmod u+w RO
@@ -35,8 +35,8 @@ else
   echo "no read-only check: root without mount permission (chmod does not stop root)"
 fi
 touch F
-refused "a file in the way" F "output folder F: a file of that name is in the way"
-refused "a file as a parent" F/sub "cannot create the output folder F/sub: $(pwd)/F is a file, not a folder"
+refused "a file in the way" F "-o F: F exists and is not a directory"
+refused "a file as a parent" F/sub "-o F/sub: cannot create F/sub: $(pwd)/F is not a directory"
 "$MENISCUS" run "$FAULT_DECK" -q "${FAULT_ARGS[@]}" --restart MISSING -o X >out.log 2>err.log
 expect_rc 2 $? "--restart from a missing folder"
 expect_in err.log "MISSING" "--restart from a missing folder"

@@ -158,21 +158,51 @@ TEST(ResultsWriter, XdmfIsWellFormedAndResolves) {
     EXPECT_NE(xml.find("<Time Value=\"0.75\"/>"), std::string::npos);
     EXPECT_NE(xml.find("Name=\"stress_yz\""), std::string::npos);
     EXPECT_NE(xml.find("AttributeType=\"Vector\""), std::string::npos);
-    // every HDF reference exists with the dimensions the XDMF declares
-    const std::regex item(R"re(<DataItem Dimensions="([0-9 ]+)"[^>]*Format="HDF">results\.h5:([^<]+)</DataItem>)re");
+    // every HDF reference (into data/mesh.h5 or a step's data/NNNNNN.h5) exists with the dimensions the XDMF
+    // declares
+    const std::regex item(R"re(<DataItem Dimensions="([0-9 ]+)"[^>]*Format="HDF">(data/[0-9a-z]+\.h5):([^<]+)</DataItem>)re");
     int items = 0;
     for (auto it = std::sregex_iterator(xml.begin(), xml.end(), item); it != std::sregex_iterator(); ++it, ++items) {
-      const auto data = read_dataset(dir / "results.h5", (*it)[2].str());
+      const auto data = read_dataset(dir / (*it)[2].str(), (*it)[3].str());
       std::string dims;
       for (std::size_t d : data.dims) {
         if (!dims.empty()) dims += ' ';
         dims += std::to_string(d);
       }
-      EXPECT_EQ(dims, (*it)[1].str()) << (*it)[2].str();
+      EXPECT_EQ(dims, (*it)[1].str()) << (*it)[2].str() << ":" << (*it)[3].str();
     }
     // per step: connectivity, coordinates, block_id, temperature, displacement, 6 stress slabs, 2 scalars
     EXPECT_EQ(items, 2 * 13) << geo;
   }
+}
+
+TEST(ResultsWriter, NoStepsNoIndexAndSixComponentFieldsAlsoAsColumns) {
+  const auto comm = Communicator::world();
+  const Mesh m = unit_mesh("unit_square.geo", 2);
+  const auto dir = fresh_dir("no_steps", comm);
+  {
+    ResultsWriter w(dir, m, comm);
+  }  // closed without a step: an empty temporal collection crashes ParaView's legacy reader
+  comm.barrier();
+  EXPECT_TRUE(fs::exists(dir / "results.h5"));
+  EXPECT_FALSE(fs::exists(dir / "results.xdmf"));
+  const auto dir2 = fresh_dir("columns", comm);
+  {
+    ResultsWriter w(dir2, m, comm);
+    write(w, 0.5, step_data(m, 1.0));
+  }
+  comm.barrier();
+  // The 1-D component datasets hold the columns of the E × 6 one, and the index points at them.
+  const auto whole = read_dataset(dir2 / "results.h5", "/steps/000000/stress");
+  const char* names[] = {"xx", "yy", "zz", "yz", "xz", "xy"};
+  for (int c = 0; c < 6; ++c) {
+    const auto col = read_dataset(dir2 / "results.h5", std::string("/steps/000000/stress_") + names[c]);
+    ASSERT_EQ(col.values.size() * 6, whole.values.size());
+    for (std::size_t r = 0; r < col.values.size(); ++r) EXPECT_EQ(col.values[r], whole.values[r * 6 + c]);
+  }
+  const std::string xml = slurp(dir2 / "results.xdmf");
+  EXPECT_EQ(xml.find("HyperSlab"), std::string::npos);
+  EXPECT_NE(xml.find("data/000000.h5:/stress_xy"), std::string::npos);  // the step file itself, not a link
 }
 
 TEST(ResultsWriter, RejectsMisSizedFields) {

@@ -38,8 +38,4 @@ TEST(MeshFingerprint, EveryPartCounts) {
   EXPECT_NE(mesh_fingerprint(d), f);
 }
 
-TEST(MeshFingerprint, DescribedWithCounts) {
-  EXPECT_EQ(describe_fingerprint(0x0123456789abcdefULL, 16, 9), "0123456789abcdef (16 nodes, 9 cells)");
-}
-
 }  // namespace

@@ -1,13 +1,15 @@
 // SPDX-License-Identifier: MIT
 // Node-to-surface penalty contact of the strand's outer boundary with a rigid mold, Coulomb friction, and the
-// gap-dependent heat flow across the interface (issue 5; paper §4, eq. 28).
+// gap-dependent heat flow across the interface (Koric, Hibbeler & Thomas 2009, §4, eq. 28).
 //
 // Normal (one-sided penalty): f_a = k_a max(0, −g_a) n_a, with the penalty stiffness chosen from the adjacent cell
 //   k_a = s_pen Σ_f (λ+2μ)_c A_{a,f} / h_c,   h_c = V_c / A_f  (the cell's depth behind facet f)
 // i.e. the spring of the surface cell itself: a penetration of order (p / (λ+2μ)) h_c under a pressure p.
 // Tangential (Coulomb, return mapping on an elastic-slip spring of the same stiffness):
 //   f_t* = f_t^n − k_a Δt v_rel,t ;  f_t = f_t*  if |f_t*| ≤ μ f_n, else μ f_n f_t*/|f_t*|  (slip: W_fric += μ f_n |Δs|)
-// Heat: Q_a = h_g(d_a, T_a, T_m) (T_m − T_a) A_a with d_a = max(g_a, 0) from the last mechanical update.
+// Heat: Q_a = h_g(d_a, T_a, T_m) (T_m − T_a) A_a with d_a = max(g_a, 0) from the last mechanical update; or,
+// with a prescribed profile instead of the gap law, Q_a = −q(t) A_a (heat flux out of the strand) or
+// Q_a = h(t) (T_m − T_a) A_a (a coefficient). The mechanics are the same in all three.
 // Stability: a spring k on a node of mass m needs Δt ≤ 2/√(k/m); the penalty masses m_a = k_a (Δt/(2f))² added
 // to the element-scaled masses keep ω Δt ≤ 2f, since (K_e + k)/(m_e + m_c) ≤ max(K_e/m_e, k/m_c).
 // Partitions: A_a and k_a are sums over facets that may lie on several ranks; each facet's terms are written at
@@ -23,9 +25,9 @@
 
 #include "meniscus/contact/gap_conductance.hpp"
 #include "meniscus/contact/mold_surface.hpp"
-#include "meniscus/input/deck.hpp"
+#include "meniscus/contact/contact_config.hpp"
 #include "meniscus/mesh/mesh.hpp"
-#include "meniscus/solver/model.hpp"
+#include "meniscus/model/model.hpp"
 
 namespace meniscus {
 
@@ -47,8 +49,12 @@ class MoldContact {
   /// Penalty normal force and Coulomb friction at time t (u at t, v at t − dt/2) added into f [node*3+d]. Moves
   /// the mold from its last time to t first. Updates the per-node gap used by add_heat.
   void add_forces(const Model& model, double t, double dt, std::vector<double>& f);
-  /// Q_a = h_g (T_m(t) − T_a) A_a added into heat [node], W. Uses the gaps of the last add_forces. Returns Σ Q_a.
+  /// Q_a = h_g (T_m(t) − T_a) A_a added into heat [node], W (or the prescribed flux or coefficient). Uses the
+  /// gaps of the last add_forces. Returns Σ Q_a.
   double add_heat(const Model& model, double t, std::vector<double>& heat) const;
+  /// Per contact node (nodes() order): the heat flux out of the strand q_a, W/m², and the conductance
+  /// h_a = q_a / (T_a − T_m), W/(m² K), that add_heat applies at time t (for output).
+  void surface_heat(const Model& model, double t, std::vector<double>& flux, std::vector<double>& conductance) const;
 
   /// Recomputes k_a from the blocks' current tangent moduli (keeps the old value where a cell gives none).
   /// Collective when partitioned (one nodal sum across ranks).
@@ -96,6 +102,11 @@ class MoldContact {
   MoldSurface mold_;
   GapConductance conductance_;
   Table1D mold_temperature_;
+  ContactHeat heat_mode_ = ContactHeat::gap_law;
+  Table1D heat_flux_, heat_coefficient_;  ///< the prescribed profiles (heat_mode_ flux / coefficient)
+  /// The conductance at node i, W/(m² K) (strand temperature ts, mold tm, time t): the gap law or the prescribed
+  /// coefficient (a prescribed flux has none).
+  double conductance_at(std::size_t i, double ts, double tm, double t) const;
   double friction_ = 0.1, penalty_scale_ = 1.0;
   int dim_ = 2;
   CornerSum sum_;
@@ -119,7 +130,7 @@ class MoldContact {
 };
 
 /// One MoldContact per [[contact]] of the deck.
-std::vector<MoldContact> make_mold_contacts(const Deck& deck, const Mesh& mesh, const Model& model,
-                                            const CornerSum& sum = {});
+std::vector<MoldContact> make_mold_contacts(const std::vector<ContactConfig>& contacts, const Mesh& mesh,
+                                            const Model& model, const CornerSum& sum = {});
 
 }  // namespace meniscus

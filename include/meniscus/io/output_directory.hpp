@@ -1,18 +1,15 @@
 // SPDX-License-Identifier: MIT
-// The output folder is checked before anything is computed: it must be a folder this process can write into, or,
-// when missing, the nearest folder above it that exists must be (the run creates the rest when it first writes).
-// A read-only file system, a missing permission, or a file where a folder should be is an InputError (exit 2)
-// naming the folder and the system's reason, so a run never computes for hours towards a folder it cannot write.
-// Nothing is created here.
+// The output folder checked before anything is written, so that a folder that cannot be used is a bad input
+// (exit 2, nothing written) rather than an HDF5 failure half-way into a run.
 #pragma once
 #include <filesystem>
-
-#include "meniscus/parallel/communicator.hpp"
+#include <string_view>
 
 namespace meniscus {
 
-/// Rank 0 tests the folder (a probe file created, written and removed); every rank then throws the same
-/// InputError if it failed. Collective.
-void prepare_output_directory(const std::filesystem::path& dir, const Communicator& comm);
+/// Throws InputError naming `option` (e.g. "-o results/x") when `dir` exists and is not a directory, or when
+/// neither it (if it exists) nor its nearest existing ancestor (if it does not) is a directory this process can
+/// create files in (permissions, a read-only file system). Creates and writes nothing.
+void check_output_directory(const std::filesystem::path& dir, std::string_view option);
 
 }  // namespace meniscus

@@ -59,16 +59,19 @@ struct OutputPartition {
 class ResultsWriter {
  public:
   /// Creates `dir` and dir/data (rank 0; stale files of an earlier run there are removed), writes data/mesh.h5 and
-  /// the index results.h5 with no steps. Collective.
+  /// the index results.h5 with no steps. Collective. With `continue_after` ≥ 0 and an existing dir/results.h5 of
+  /// the same mesh, continues that run's results instead (a restart in its own folder): the steps after
+  /// `continue_after` (s) are dropped from the index, and new steps are numbered after the ones kept
+  /// (results_continue.cpp). Another mesh there is an InputError.
   ResultsWriter(const std::filesystem::path& dir, const Mesh& mesh, const Communicator& comm,
-                const OutputPartition& partition = {});
+                const OutputPartition& partition = {}, double continue_after = -1.0);
   ~ResultsWriter();
   ResultsWriter(const ResultsWriter&) = delete;
   ResultsWriter& operator=(const ResultsWriter&) = delete;
 
   /// Writes data/NNNNNN.h5 (NNNNNN = num_steps() before the call), then links it into results.h5 as /steps/NNNNNN
-  /// and rewrites results.xdmf, so that a run stopped at any point can be opened. Collective. A field holds the rows this rank writes or all
-  /// rows of its mesh (owned first; with a global mesh, all its rows, of which the slab is written); any other
+  /// and rewrites results.xdmf, so that a run stopped at any point can be opened. Collective. A field holds the
+  /// rows this rank writes or all rows of its mesh (owned first; with a global mesh, all its rows, of which the slab is written); any other
   /// size, or a repeated / empty / '/'-containing name, throws std::invalid_argument.
   void write_step(double time, std::span<const FieldView> node_fields, std::span<const FieldView> cell_fields);
   /// Ends the writer (later write_step calls throw). Every file is complete after each write_step already, so
@@ -87,6 +90,7 @@ class ResultsWriter {
   struct StepInfo {
     double time = 0.0;
     std::string group;  ///< "/steps/000000"
+    std::string file;   ///< "data/000000.h5": the file of its fields (at its root), relative to dir
     std::vector<FieldInfo> fields;
   };
 
@@ -94,6 +98,9 @@ class ResultsWriter {
   void write_mesh(std::int64_t file, std::int64_t transfer, const Mesh& mesh,
                   std::span<const std::int64_t> global_node_ids);
   void write_mesh_attributes(std::int64_t group) const;  ///< block_names, cell_kind, dimension
+  /// Reads the steps of the existing index up to `keep_until` into steps_; the later ones are dropped from the
+  /// index (and their files removed). Every rank reads the same small files. Collective.
+  void continue_existing(double keep_until);
   /// Rewrites results.h5 (rank 0) through a temporary file: /mesh and every step so far, as external links.
   void write_index() const;
   void write_xdmf() const;

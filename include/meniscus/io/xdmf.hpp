@@ -1,11 +1,14 @@
 // SPDX-License-Identifier: MIT
 // results.xdmf: the XML index that lets ParaView (Xdmf3 readers) open results.h5 as a time series.
 //
+// It points at the files that hold the data (data/mesh.h5, data/NNNNNN.h5), not through the external links of
+// the index results.h5: ParaView's legacy XDMF reader resolves such links against its working folder and fails.
 // One temporal collection; every step is a Uniform grid that points at the shared /mesh datasets and at the
 // step's fields. Scalars are Scalar attributes, 3-component fields Vector, 6-component fields (Voigt
-// xx yy zz yz xz xy) six Scalar attributes name_xx … name_xy cut from the E × 6 dataset by HyperSlab items
-// (XDMF's own Tensor6 order is xx xy xz yy yz zz, so declaring Tensor6 would mislabel the shear components),
-// other widths Matrix.
+// xx yy zz yz xz xy) six Scalar attributes name_xx … name_xy, each pointing at the 1-D dataset of that component
+// that the writer stores next to the E × 6 one, other widths Matrix. No HyperSlab or Function items: ParaView's
+// Xdmf3 readers skip them and meshio cannot read them; and a 6-component attribute (Tensor6 or Matrix) is
+// labelled XX YY ZZ XY YZ XZ by ParaView, which would mislabel our shear components.
 #pragma once
 #include <cstdint>
 #include <filesystem>
@@ -17,7 +20,7 @@
 namespace meniscus {
 
 struct XdmfMesh {
-  std::string h5_name;  ///< the HDF5 file, relative to the .xdmf (results.h5)
+  std::string h5_name;  ///< the HDF5 file of /mesh, relative to the .xdmf (data/mesh.h5)
   CellKind kind = CellKind::quad4;
   std::int64_t nodes = 0;
   std::int64_t cells = 0;
