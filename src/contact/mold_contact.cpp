@@ -160,7 +160,7 @@ void MoldContact::load(const std::vector<char>& in, std::size_t& offset) {
   auto read = [&](std::size_t count) {
     if (offset + count * sizeof(double) > in.size()) throw InputError("contact restart state is truncated");
     std::vector<double> v(count);
-    std::memcpy(v.data(), in.data() + offset, count * sizeof(double));
+    if (count > 0) std::memcpy(v.data(), in.data() + offset, count * sizeof(double));  // memcpy(null) is UB
     offset += count * sizeof(double);
     return v;
   };

@@ -8,7 +8,7 @@ namespace {
 
 std::vector<double> as_doubles(const std::vector<char>& bytes) {
   std::vector<double> out(bytes.size() / sizeof(double));
-  std::memcpy(out.data(), bytes.data(), bytes.size());
+  if (!bytes.empty()) std::memcpy(out.data(), bytes.data(), bytes.size());  // ranks but 0 get none: memcpy(null) is UB
   return out;
 }
 

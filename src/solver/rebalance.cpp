@@ -53,7 +53,7 @@ void Simulation::rebalance(const std::filesystem::path& scratch) {
   const std::vector<char> bytes = gather_rows(comm_, {reinterpret_cast<const char*>(local.data()), local.size() * sizeof(int)},
                                               sizeof(int), dist_.cell_global, mesh_.num_cells());
   std::vector<int> weights(bytes.size() / sizeof(int));
-  std::memcpy(weights.data(), bytes.data(), bytes.size());
+  if (!bytes.empty()) std::memcpy(weights.data(), bytes.data(), bytes.size());  // none off rank 0: memcpy(null) is UB
   write_checkpoint(scratch);  // returns on every rank once rank 0 has written it
   setup(weights);
   initialize();
