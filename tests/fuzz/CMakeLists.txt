@@ -6,6 +6,11 @@
 # inputs go to the build tree, never into the source corpus). In every other build the same harness is linked with
 # replay_main.cpp as fuzz_<name>_replay, and ctest replays the kept corpus, regression inputs included.
 find_program(MENISCUS_BASH bash REQUIRED)
+# Each harness links the layers it exercises and no more (the deck and override harnesses meet no solver code).
+set(libs_deck meniscus_input meniscus_mesh)
+set(libs_overrides meniscus_input)
+set(libs_msh meniscus_mesh)
+set(libs_checkpoint meniscus_solver)
 foreach(h IN ITEMS deck overrides msh checkpoint)
   set(corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${h})
   if(MENISCUS_FUZZ)
@@ -24,6 +29,6 @@ foreach(h IN ITEMS deck overrides msh checkpoint)
     set_tests_properties(fuzz_replay_${h} PROPERTIES TIMEOUT 300 LABELS fuzz
                          ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
   endif()
-  target_link_libraries(${target} PRIVATE meniscus meniscus_warnings)
+  target_link_libraries(${target} PRIVATE ${libs_${h}} MPI::MPI_CXX meniscus_warnings)
   target_compile_definitions(${target} PRIVATE MENISCUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()
