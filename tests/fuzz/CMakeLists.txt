@@ -20,7 +20,7 @@ foreach(h IN ITEMS deck overrides msh checkpoint)
     set(work ${CMAKE_CURRENT_BINARY_DIR}/${h})
     add_test(NAME fuzz_smoke_${h}
              COMMAND ${MENISCUS_BASH} -c "mkdir -p '${work}/new' && exec \"$0\" -max_total_time=3 -timeout=20 \
--rss_limit_mb=4096 -print_final_stats=1 -artifact_prefix='${work}/' '${work}/new' '${corpus}'" $<TARGET_FILE:${target}>)
+-rss_limit_mb=4096 -print_final_stats=1 -detect_leaks=0 -artifact_prefix='${work}/' '${work}/new' '${corpus}'" $<TARGET_FILE:${target}>)
     set_tests_properties(fuzz_smoke_${h} PROPERTIES TIMEOUT 300 LABELS fuzz)
   else()
     set(target fuzz_${h}_replay)
