@@ -52,9 +52,16 @@ std::vector<PathStep> split_path(const TomlReader& r, const std::string& arg, st
   return steps;
 }
 
+/// `text` as a TOML basic string: quotes and backslashes escaped, control characters as \uXXXX (TOML forbids
+/// them raw in a string).
 std::string toml_string_literal(std::string_view text) {
   std::string s = "\"";
   for (char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u == 0x7f) {
+      s += fmt::format("\\u{:04X}", u);
+      continue;
+    }
     if (c == '"' || c == '\\') s += '\\';
     s += c;
   }
@@ -88,7 +95,11 @@ void apply_override(toml::table& root, const std::string& arg, const TomlReader&
       try {
         parsed = toml::parse(fmt::format("v = {}", text), "--set " + arg);
       } catch (const toml::parse_error&) {
-        parsed = toml::parse(fmt::format("v = {}", toml_string_literal(text)), "--set " + arg);
+        try {  // not a TOML value: the text as a string (an enum, a name)
+          parsed = toml::parse(fmt::format("v = {}", toml_string_literal(text)), "--set " + arg);
+        } catch (const toml::parse_error& e) {  // not even that, e.g. invalid UTF-8
+          bad(r, arg, fmt::format("{}: the value is neither TOML nor text ({})", path, e.description()));
+        }
       }
       cur->insert_or_assign(s.name, std::move(*parsed.get("v")));
       return;
