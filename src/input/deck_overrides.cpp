@@ -39,12 +39,19 @@ std::vector<PathStep> split_path(const TomlReader& r, const std::string& arg, st
     if (const auto open = part.find('['); open != std::string_view::npos) {
       if (!part.ends_with(']')) bad(r, arg, fmt::format("malformed index in '{}'", part));
       const std::string_view digits = part.substr(open + 1, part.size() - open - 2);
-      if (digits.empty() || !std::all_of(digits.begin(), digits.end(), [](char c) { return std::isdigit(c); }))
+      if (digits.empty() || !std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; }))
         bad(r, arg, fmt::format("malformed index in '{}' (expected name[0], name[1], ...)", part));
       s.index = std::stol(std::string(digits));
       part = part.substr(0, open);
     }
     if (part.empty()) bad(r, arg, fmt::format("empty key name in '{}'", key));
+    // A TOML bare key, as every deck key is: anything else (a quoted name, invalid UTF-8) would not survive the
+    // deck's echo (describe_deck writes bare keys).
+    const auto bare = [](char c) {
+      return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
+    };
+    if (!std::all_of(part.begin(), part.end(), bare))
+      bad(r, arg, fmt::format("'{}' is not a key name (letters, digits, '_' and '-')", part));
     s.name = std::string(part);
     steps.push_back(std::move(s));
     i = dot + 1;
