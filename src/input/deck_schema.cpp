@@ -192,10 +192,23 @@ constexpr KeyDescriptor schema[] = {
    "Emissivity of the strand surface (radiation across the gap)."},
   {"contact[].mold_emissivity", K::real, N::optional, "0.5", "", Range{0.0, 1.0, true, false}, "",
    "Emissivity of the mold hot face."},
+  {"contact[].damping", K::real, N::optional, "0.0", "s", non_negative, "",
+   "Viscous contact damping, as the paper's implicit runs needed: a normal force −τ k ġ at the nodes closer to "
+   "the mold than `damping_clearance`, k the penalty stiffness and ġ the gap rate over the step (a dashpot of "
+   "τ k beside the spring). 0: none."},
+  {"contact[].damping_clearance", K::real, N::optional, "1.0e-4", "m", positive, "",
+   "Open gap below which the contact damping acts, fading linearly from full at contact to none here (the "
+   "weight uses the gap at the start of the step)."},
 
   // ------------------------------------------------------------------ time control
-  {"time", K::section, N::required, "", "", any, "", "Time control of the explicit integration."},
+  {"time", K::section, N::required, "", "", any, "",
+   "Time control: the integration method and its steps. Keys marked *explicit only* or *implicit only* are "
+   "refused in the other method (docs/theory.md, \"The implicit step\")."},
   {"time.end", K::real, N::required, "", "s", positive, "", "End time."},
+  {"time.method", K::choice, N::optional, "\"explicit\"", "", any, "explicit|implicit",
+   "`explicit`: central-difference mechanics with forward-Euler heat in one increment, mass-scaled (the paper's "
+   "method). `implicit`: backward-Euler heat and quasi-static mechanics, each by Newton–Raphson with consistent "
+   "tangents and a sparse direct solver, with adaptive steps; one rank only."},
   {"time.target_dt", K::time_table, N::optional, "0.0", "s", non_negative, "",
    "When > 0, variable mass scaling raises nodal masses so that the mechanical step reaches this. A table "
    "`{ t = [...], value = [...] }` (linear in simulated time, all values > 0) lets the step grow as the solid "
@@ -212,6 +225,31 @@ constexpr KeyDescriptor schema[] = {
    "Linear bulk viscosity coefficient (damps volumetric ringing)."},
   {"time.energy_ratio_warning", K::real, N::optional, "0.05", "", positive, "",
    "Warn when kinetic / strain energy exceeds this (the paper keeps it below 5 %)."},
+  {"time.initial_dt", K::real, N::optional, "1.0e-4", "s", positive, "",
+   "First step of the implicit method."},
+  {"time.min_dt", K::real, N::optional, "1.0e-7", "s", positive, "",
+   "A step cut back below this stops the run (exit 3, with the Newton residual history)."},
+  {"time.max_dt", K::real, N::optional, "0.01", "s", positive, "",
+   "Largest step (the paper's ABAQUS/Standard runs grew to 0.01 s)."},
+  {"time.growth", K::real, N::optional, "1.5", "", Range{1.0, inf, false, false}, "",
+   "The step grows by this factor after two easy steps in a row."},
+  {"time.cutback", K::real, N::optional, "0.25", "", Range{0.0, 1.0, true, true}, "",
+   "The step is multiplied by this and retried from the same state when a Newton solve fails."},
+  {"time.easy_iterations", K::integer, N::optional, "4", "", at_least(1), "",
+   "A step is easy when heat and mechanics each converged within this many Newton iterations."},
+  {"time.max_iterations", K::integer, N::optional, "12", "", at_least(1), "",
+   "Newton iterations (heat, and mechanics) before the step is cut back."},
+  {"time.tolerance", K::real, N::optional, "1.0e-6", "", Range{0.0, 1.0, true, true}, "",
+   "Mechanical equilibrium: the largest free residual over the step's force scale (the largest nodal sum of "
+   "absolute element forces, loads, contact forces and reactions)."},
+  {"time.stabilization", K::real, N::optional, "1.0e-8", "", Range{0.0, 1.0, false, true}, "",
+   "Springs ε K_ee (x_e − x_e^n) on every free equation, so that a solid part no condition holds (a shell floating "
+   "on skipped liquid) has no rigid-body mode; ε K_ee Δx is the force error they add. 0: none."},
+  {"time.coupling", K::choice, N::optional, "\"staggered\"", "", any, "staggered|iterated",
+   "`staggered`: heat with the gaps of the last step, then mechanics with the new temperatures. `iterated`: "
+   "both repeated in the step until the temperatures stop changing (the coupled backward-Euler solution)."},
+  {"time.coupling_tolerance", K::real, N::optional, "1.0e-3", "K", positive, "",
+   "iterated: stop when no nodal temperature moved more than this between two passes."},
   {"time.checkpoint_every", K::real, N::optional, "0.0", "s", non_negative, "",
    "Simulated time between checkpoints; 0 writes one only on SIGINT or failure."},
   {"time.progress_interval", K::real, N::optional, "1.0", "s (wall)", non_negative, "",
@@ -318,7 +356,32 @@ std::string allowed_text(const KeyDescriptor& k) {
   return k.range.unbounded() ? "" : k.range.str();
 }
 
+// Keys that belong to one integration method (time.method); the other refuses them. Patterns as in `schema`.
+struct MethodKey {
+  std::string_view path;
+  KeyMethod method;
+};
+constexpr MethodKey method_keys[] = {
+    {"time.target_dt", KeyMethod::explicit_only},       {"time.fixed_dt", KeyMethod::explicit_only},
+    {"time.mass_scaling_interval", KeyMethod::explicit_only}, {"time.safety_factor", KeyMethod::explicit_only},
+    {"time.thermal_subcycling", KeyMethod::explicit_only}, {"time.bulk_viscosity", KeyMethod::explicit_only},
+    {"time.energy_ratio_warning", KeyMethod::explicit_only},
+    {"parallel.solid_cell_weight", KeyMethod::explicit_only}, {"parallel.rebalance_interval", KeyMethod::explicit_only},
+    {"time.initial_dt", KeyMethod::implicit_only},      {"time.min_dt", KeyMethod::implicit_only},
+    {"time.max_dt", KeyMethod::implicit_only},          {"time.growth", KeyMethod::implicit_only},
+    {"time.cutback", KeyMethod::implicit_only},         {"time.easy_iterations", KeyMethod::implicit_only},
+    {"time.max_iterations", KeyMethod::implicit_only},  {"time.tolerance", KeyMethod::implicit_only},
+    {"time.coupling", KeyMethod::implicit_only},        {"time.stabilization", KeyMethod::implicit_only},        {"time.coupling_tolerance", KeyMethod::implicit_only},
+    {"contact[].damping", KeyMethod::implicit_only},    {"contact[].damping_clearance", KeyMethod::implicit_only},
+};
+
 }  // namespace
+
+KeyMethod key_method(std::string_view pattern) {
+  for (const MethodKey& k : method_keys)
+    if (k.path == pattern) return k.method;
+  return KeyMethod::both;
+}
 
 std::string Range::str() const {
   const bool has_lo = lo != -inf, has_hi = hi != inf;
@@ -373,8 +436,12 @@ std::string deck_reference_markdown() {
         md += "\n| key | type | default | unit | allowed | meaning |\n|---|---|---|---|---|---|\n";
       continue;
     }
-    md += fmt::format("| `{}` | {} | {} | {} | {} | {} |\n", k.path, type_text(k), need_text(k), k.unit,
-                      allowed_text(k), k.doc);
+    const KeyMethod method = key_method(k.path);
+    const std::string_view only = method == KeyMethod::explicit_only   ? "*Explicit only.* "
+                                  : method == KeyMethod::implicit_only ? "*Implicit only.* "
+                                                                       : "";
+    md += fmt::format("| `{}` | {} | {} | {} | {} | {}{} |\n", k.path, type_text(k), need_text(k), k.unit,
+                      allowed_text(k), only, k.doc);
   }
   return md;
 }

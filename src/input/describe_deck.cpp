@@ -186,6 +186,24 @@ std::string describe_deck(const Deck& deck) {
   const TimeControl& t = deck.time;
   w.header("[time]");
   w.line("end", num(t.end_time), "time.end");
+  if (t.method == TimeMethod::implicit_static) {
+    const ImplicitControl& c = t.implicit;
+    w.line("method", str("implicit"), "time.method");
+    w.line("initial_dt", num(c.initial_dt), "time.initial_dt");
+    w.line("min_dt", num(c.min_dt), "time.min_dt");
+    w.line("max_dt", num(c.max_dt), "time.max_dt");
+    w.line("growth", num(c.growth), "time.growth");
+    w.line("cutback", num(c.cutback), "time.cutback");
+    w.line("easy_iterations", fmt::format("{}", c.easy_iterations), "time.easy_iterations");
+    w.line("max_iterations", fmt::format("{}", c.max_iterations), "time.max_iterations");
+    w.line("tolerance", num(c.tolerance), "time.tolerance");
+    w.line("stabilization", num(c.stabilization), "time.stabilization");
+    w.line("coupling", str(c.coupling == Coupling::iterated ? "iterated" : "staggered"), "time.coupling");
+    w.line("coupling_tolerance", num(c.coupling_tolerance), "time.coupling_tolerance");
+    w.line("checkpoint_every", num(t.checkpoint_every), "time.checkpoint_every");
+    w.line("progress_interval", num(t.progress_interval), "time.progress_interval");
+  } else {
+  w.line("method", str("explicit"), "time.method");
   w.line_with_unit("target_dt", t.target_dt.is_constant() ? num(t.target_dt(0.0)) : table(t.target_dt, "t"),
                    t.mass_scaling() ? "s, mass scaling on" : "s, mass scaling off");
   w.line("fixed_dt", num(t.fixed_dt), "time.fixed_dt");
@@ -196,6 +214,7 @@ std::string describe_deck(const Deck& deck) {
   w.line("energy_ratio_warning", num(t.energy_ratio_warning), "time.energy_ratio_warning");
   w.line("checkpoint_every", num(t.checkpoint_every), "time.checkpoint_every");
   w.line("progress_interval", num(t.progress_interval), "time.progress_interval");
+  }
 
   const OutputConfig& o = deck.output;
   w.header("[output]");
@@ -211,6 +230,7 @@ std::string describe_deck(const Deck& deck) {
     w.line("end", list({p.end[0], p.end[1], p.end[2]}), "output.probe[].end");
     w.line("points", fmt::format("{}", p.points), "output.probe[].points");
   }
+  if (t.method == TimeMethod::implicit_static) return w.take();  // one rank: [parallel] is explicit only
   w.header("[parallel]");
   w.line("solid_cell_weight", num(deck.parallel.solid_cell_weight), "parallel.solid_cell_weight");
   w.line("rebalance_interval", num(deck.parallel.rebalance_interval), "parallel.rebalance_interval");

@@ -218,6 +218,8 @@ ContactConfig read_contact(const TomlReader& r, const Section& s) {
   c.contact_resistance = r.real(s, "contact_resistance");
   c.strand_emissivity = r.real(s, "strand_emissivity");
   c.mold_emissivity = r.real(s, "mold_emissivity");
+  c.damping = r.real(s, "damping");
+  c.damping_clearance = r.real(s, "damping_clearance");
   return c;
 }
 
@@ -264,10 +266,46 @@ MechanicalBc read_mechanical_bc(const TomlReader& r, const Section& s) {
   return bc;
 }
 
-TimeControl read_time(const TomlReader& r, const Section& root) {
+/// time.method, read before anything else of the deck: it decides which keys the deck may have.
+TimeMethod read_method(const TomlReader& r, const Section& root, SourceRef& where) {
+  const Section s = r.section(root, "time");
+  const toml::node* n = r.node(s, "method");
+  where = r.ref(n ? n : s.anchor, s.child("method"));
+  return r.choice(s, "method") == "implicit" ? TimeMethod::implicit_static : TimeMethod::explicit_dynamic;
+}
+
+ImplicitControl read_implicit(const TomlReader& r, const Section& s) {
+  ImplicitControl c;
+  c.initial_dt = r.real(s, "initial_dt");
+  c.min_dt = r.real(s, "min_dt");
+  c.max_dt = r.real(s, "max_dt");
+  if (c.min_dt > c.max_dt)
+    r.fail(r.node(s, "min_dt") ? r.node(s, "min_dt") : r.node(s, "max_dt"), s.child("min_dt"),
+           fmt::format("must not exceed time.max_dt = {} s (got {} s)", c.max_dt, c.min_dt));
+  c.growth = r.real(s, "growth");
+  c.cutback = r.real(s, "cutback");
+  c.easy_iterations = r.integer(s, "easy_iterations");
+  c.max_iterations = r.integer(s, "max_iterations");
+  c.tolerance = r.real(s, "tolerance");
+  c.stabilization = r.real(s, "stabilization");
+  c.coupling = r.choice(s, "coupling") == "iterated" ? Coupling::iterated : Coupling::staggered;
+  c.coupling_tolerance = r.real(s, "coupling_tolerance");
+  return c;
+}
+
+TimeControl read_time(const TomlReader& r, const Section& root, TimeMethod method, const SourceRef& method_where) {
   const Section s = r.section(root, "time");
   TimeControl t;
+  t.method = method;
+  t.method_where = method_where;
   t.end_time = r.real(s, "end");
+  if (method == TimeMethod::implicit_static) {
+    t.implicit = read_implicit(r, s);
+    t.bulk_viscosity = 0.0;  // quasi-static: no inertia to damp
+    t.checkpoint_every = r.real(s, "checkpoint_every");
+    t.progress_interval = r.real(s, "progress_interval");
+    return t;
+  }
   t.target_dt = r.table(s, "target_dt");
   const std::vector<double>& steps = t.target_dt.y();
   if (!t.target_dt.is_constant() && *std::min_element(steps.begin(), steps.end()) <= 0.0)
@@ -337,6 +375,14 @@ Deck parse_deck(const std::filesystem::path& file, const std::vector<std::string
   input_detail::apply_overrides(root, overrides, r);
   r.check_keys(root, "", "");
   const Section top{&root, &root, "", ""};
+  SourceRef method_where;
+  const TimeMethod method = read_method(r, top, method_where);
+  if (method == TimeMethod::implicit_static)
+    r.refuse_keys(root, "", "", KeyMethod::explicit_only,
+                  "applies to time.method = \"explicit\" only (this deck sets time.method = \"implicit\")");
+  else
+    r.refuse_keys(root, "", "", KeyMethod::implicit_only,
+                  "applies to time.method = \"implicit\" only (this deck runs the explicit method, the default)");
 
   Deck deck;
   deck.file = file;
@@ -369,7 +415,7 @@ Deck parse_deck(const std::filesystem::path& file, const std::vector<std::string
   for (const Section& s : r.section_array(top, "mechanical_bc"))
     deck.mechanical_bcs.push_back(read_mechanical_bc(r, s));
   for (const Section& s : r.section_array(top, "contact")) deck.contacts.push_back(read_contact(r, s));
-  deck.time = read_time(r, top);
+  deck.time = read_time(r, top, method, method_where);
   deck.output = read_output(r, top, deck.time.end_time);
   deck.parallel = read_parallel(r, top);
 

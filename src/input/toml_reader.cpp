@@ -115,6 +115,23 @@ void TomlReader::check_keys(const toml::table& table, const std::string& pattern
   }
 }
 
+void TomlReader::refuse_keys(const toml::table& table, const std::string& pattern, const std::string& path,
+                             KeyMethod refused, std::string_view why) const {
+  for (const auto& [k, n] : table) {
+    const std::string key(k.str());
+    const std::string child = path.empty() ? key : path + "." + key;
+    const KeyDescriptor* d = find_child_key(pattern, key);  // every key is declared (check_keys ran)
+    if (key_method(d->path) == refused) fail(&n, child, why);
+    if (d->type == KeyType::section) {
+      refuse_keys(*n.as_table(), std::string(d->path), child, refused, why);
+    } else if (d->type == KeyType::section_array) {
+      const auto& a = *n.as_array();
+      for (std::size_t i = 0; i < a.size(); ++i)
+        refuse_keys(*a[i].as_table(), std::string(d->path) + "[]", fmt::format("{}[{}]", child, i), refused, why);
+    }
+  }
+}
+
 Section TomlReader::section(const Section& s, std::string_view key) const {
   Section out;
   out.path = s.child(key);

@@ -47,6 +47,10 @@ class TomlReader {
   /// Every key of the tree is declared in the schema, with the right kind (table / array of tables / value).
   void check_keys(const toml::table& table, const std::string& pattern, const std::string& path) const;
 
+  /// Fails at the first key of the tree that the schema marks `refused` (key_method), saying `why`.
+  void refuse_keys(const toml::table& table, const std::string& pattern, const std::string& path, KeyMethod refused,
+                   std::string_view why) const;
+
   /// A sub-section (table) of `s`; absent sections have table == nullptr.
   Section section(const Section& s, std::string_view key) const;
   /// The elements of an array of tables (empty when absent).

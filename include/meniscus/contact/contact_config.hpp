@@ -27,6 +27,8 @@ struct ContactConfig {
   Table1D gas_conductivity;         ///< W/(m K) vs mean gap temperature °C (default: air, Incropera)
   double contact_resistance = 0.0;  ///< R_c, m² K/W
   double strand_emissivity = 0.8, mold_emissivity = 0.5;
+  double damping = 0.0;               ///< τ, s: implicit viscous contact damping −τ k ġ n (0: none)
+  double damping_clearance = 1.0e-4;  ///< m: the damping fades from full at contact to none at this gap
 };
 
 }  // namespace meniscus

@@ -63,6 +63,10 @@ struct KeyDescriptor {
   std::string_view doc;           ///< one or two sentences for docs/deck.md
 };
 
+/// Which integration method (time.method) a key belongs to; the other method refuses it.
+enum class KeyMethod { both, explicit_only, implicit_only };
+KeyMethod key_method(std::string_view pattern);
+
 /// Every key and section of the deck, in documentation order.
 std::span<const KeyDescriptor> deck_schema();
 

@@ -1,13 +1,43 @@
 // SPDX-License-Identifier: MIT
-// The deck's [time] table: the run's length and how its steps are chosen.
+// The deck's [time] table: the run's length, the integration method and how its steps are chosen.
 #pragma once
 
+#include "meniscus/core/source_ref.hpp"
 #include "meniscus/core/table.hpp"
 
 namespace meniscus {
 
+/// explicit: central-difference mechanics and forward-Euler heat in one increment (the paper's method).
+/// implicit: backward-Euler heat and quasi-static mechanics, each solved by Newton–Raphson (its ABAQUS/Standard
+/// comparison), on one rank.
+enum class TimeMethod { explicit_dynamic, implicit_static };
+
+/// How an implicit step couples heat and mechanics. staggered: heat with the gaps of the last step, then
+/// mechanics with the new temperatures (one pass). iterated: the two solves repeated within the step until the
+/// temperatures stop changing, so that the gaps and the temperatures belong to the same end-of-step state (the
+/// coupled backward-Euler solution, by block Gauss–Seidel).
+enum class Coupling { staggered, iterated };
+
+/// Step control of the implicit method (time/implicit_step_control.hpp).
+struct ImplicitControl {
+  double initial_dt = 1.0e-4;    ///< s, the first step
+  double min_dt = 1.0e-7;        ///< s: a step cut below this stops the run (exit 3)
+  double max_dt = 0.01;          ///< s
+  double growth = 1.5;           ///< step × this after two easy steps in a row
+  double cutback = 0.25;         ///< step × this after a Newton failure
+  int easy_iterations = 4;       ///< a step is easy when heat and mechanics each took at most this many iterations
+  int max_iterations = 12;       ///< Newton iterations before the step is cut back
+  double tolerance = 1.0e-6;     ///< mechanics: ‖r‖∞ over the force scale of the step
+  double stabilization = 1.0e-8; ///< ε of the springs ε K_ee (x_e − x_e^n) that hold floating parts
+  Coupling coupling = Coupling::staggered;
+  double coupling_tolerance = 1.0e-3;  ///< K: iterated coupling stops when no temperature moves more than this
+  int coupling_iterations = 10;        ///< passes before an iterated step is cut back
+};
+
 struct TimeControl {
   double end_time = 0.0;             ///< s
+  TimeMethod method = TimeMethod::explicit_dynamic;
+  SourceRef method_where;            ///< the time.method key (or the [time] table when absent), for messages
   /// s vs simulated time s: > 0 switches variable mass scaling on to reach this step. A schedule lets the step
   /// grow once a shell carries the strain energy (all its values > 0).
   Table1D target_dt{0.0};
@@ -20,6 +50,7 @@ struct TimeControl {
   double energy_ratio_warning = 0.05;  ///< warn when kinetic/strain energy exceeds this (the paper's 5 %)
   double checkpoint_every = 0.0;     ///< s of simulated time; 0 = only on SIGINT/failure
   double progress_interval = 1.0;    ///< s of wall time between progress lines
+  ImplicitControl implicit;          ///< time.method = "implicit" only
 };
 
 }  // namespace meniscus
