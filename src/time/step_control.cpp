@@ -13,6 +13,7 @@ const char* to_string(StepControl control) {
     case StepControl::mechanical_limit: return "mechanical limit";
     case StepControl::thermal_limit: return "thermal limit";
     case StepControl::landing: return "output time";
+    case StepControl::adaptive: return "adaptive";
   }
   return "?";
 }
@@ -58,16 +59,18 @@ StepChoice choose_step(const TimeControl& tc, double time, double dt_prev, const
     c.control = StepControl::thermal_limit;
   }
   c.nominal = dt;
-  if (dt >= dt_max) {
-    dt = dt_max;
-    c.control = StepControl::landing;
-  } else if (dt_max < 2.0 * dt) {
-    // Land in two equal steps rather than one full step and a sliver: a step of 1e-14 s would divide a
-    // prescribed displacement's increment by it, and it says nothing about the run's resolution.
-    dt = 0.5 * dt_max;
-  }
-  c.dt = dt;
+  const Landing l = land_on_output(dt, dt_max);
+  if (l.lands) c.control = StepControl::landing;
+  c.dt = l.dt;
   return c;
+}
+
+Landing land_on_output(double dt, double dt_max) {
+  if (dt >= dt_max) return {dt_max, true};
+  // Land in two equal steps rather than one full step and a sliver: a step of 1e-14 s would divide a
+  // prescribed displacement's increment by it, and it says nothing about the run's resolution.
+  if (dt_max < 2.0 * dt) return {0.5 * dt_max, false};
+  return {dt, false};
 }
 
 }  // namespace meniscus

@@ -18,8 +18,9 @@
 
 namespace meniscus {
 
-enum class StepControl { fixed, target, mechanical_limit, thermal_limit, landing };
-/// "fixed", "target", "mechanical limit", "thermal limit", "output time" (progress lines).
+enum class StepControl { fixed, target, mechanical_limit, thermal_limit, landing, adaptive };
+/// "fixed", "target", "mechanical limit", "thermal limit", "output time", "adaptive" (progress lines;
+/// adaptive: the implicit method's Newton-driven step).
 const char* to_string(StepControl control);
 
 enum class StepRefusal { none, above_mechanical_limit, above_thermal_limit };
@@ -40,6 +41,14 @@ struct StepChoice {
   bool from_initial_limit = false;  ///< the mechanical limit used is the t = 0 all-cells one
   double refused_limit = 0.0;       ///< f × the limit that refuses a fixed step, s
 };
+
+/// A step `dt` shortened to land on an output `dt_max` away: exactly on it when within one step (lands), in two
+/// equal steps when within two.
+struct Landing {
+  double dt = 0.0;
+  bool lands = false;
+};
+Landing land_on_output(double dt, double dt_max);
 
 /// The step from `time` (the previous one `dt_prev`, 0 at the start), at most `dt_max` to the next landing.
 StepChoice choose_step(const TimeControl& tc, double time, double dt_prev, const StepLimits& limits, double dt_max);
