@@ -1,6 +1,7 @@
 # Mold contact: rigid mold polylines, penalty contact with Coulomb friction, gap heat transfer.
 add_library(meniscus_contact STATIC
   gap_conductance.cpp
+  implicit_contact.cpp
   mold_surface.cpp
   mold_contact.cpp)
 target_include_directories(meniscus_contact PUBLIC ${PROJECT_SOURCE_DIR}/include)

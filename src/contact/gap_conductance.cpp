@@ -29,4 +29,15 @@ double GapConductance::operator()(double gap, double ts, double tm) const {
   return 1.0 / (d / k + contact_resistance) + radiation_coefficient(ts, tm, strand_emissivity, mold_emissivity);
 }
 
+double GapConductance::strand_slope(double gap, double ts, double tm) const {
+  constexpr double sigma = 5.670374e-8;
+  const double d = std::max(gap, critical_gap);
+  const double mean = 0.5 * (ts + tm);
+  const double k = gas_conductivity(mean), dk = 0.5 * gas_conductivity.slope(mean);
+  const double r = d / k + contact_resistance;
+  const double a = ts + 273.15, b = tm + 273.15;
+  const double e = 1.0 / strand_emissivity + 1.0 / mold_emissivity - 1.0;
+  return d * dk / (k * k * r * r) + sigma * (2.0 * a * (a + b) + a * a + b * b) / e;
+}
+
 }  // namespace meniscus

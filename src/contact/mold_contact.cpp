@@ -6,6 +6,7 @@
 #include <cstring>
 #include <string>
 
+#include "meniscus/contact/implicit_contact.hpp"
 #include "meniscus/core/error.hpp"
 #include "meniscus/model/stable_step.hpp"
 
@@ -37,7 +38,7 @@ double facet_area(const Mesh& mesh, const std::int32_t* fn) {
 
 MoldContact::MoldContact(const ContactConfig& c, const Mesh& mesh, const Model& model, CornerSum sum)
     : mold_temperature_(c.mold_temperature), friction_(c.friction), penalty_scale_(c.penalty_scale),
-      dim_(mesh.dim()), sum_(std::move(sum)) {
+      damping_(c.damping), damping_clearance_(c.damping_clearance), dim_(mesh.dim()), sum_(std::move(sum)) {
   const FacetSet* fs = mesh.find_facet_set(c.group);
   if (!fs) throw InputError(c.where.str() + ": no facet set '" + c.group + "' in the mesh for the contact");
   if (c.mold.size() < 2)
@@ -86,6 +87,9 @@ MoldContact::MoldContact(const ContactConfig& c, const Mesh& mesh, const Model& 
   gap_.assign(n, unlimited);
   pressure_.assign(n, 0.0);
   friction_force_.assign(n * 3, 0.0);
+  gap_trial_.assign(n, unlimited);
+  pressure_trial_.assign(n, 0.0);
+  friction_trial_.assign(n * 3, 0.0);
   mold_.set_time(0.0);
   update_stiffness(model);
   // Initial gaps, so that add_heat before the first add_forces sees the real interface.
@@ -247,6 +251,70 @@ double MoldContact::add_heat(const Model& m, double t, std::vector<double>& heat
     total += q;
   }
   return total;
+}
+
+void MoldContact::add_implicit_forces(const Model& m, std::span<const double> u, double dt, std::span<double> f,
+                                      std::span<double> tangent) {
+  ContactSums s;
+  s.friction_work = sums_.friction_work;
+  for (std::size_t i = 0; i < nodes_.size(); ++i) {
+    const std::size_t node = static_cast<std::size_t>(nodes_[i]);
+    const double* X = node3(m.x, nodes_[i]);
+    const double* un = node3(m.u, nodes_[i]);
+    const double* ui = u.data() + node * 3;
+    const MoldPoint p = mold_.closest(X[0], X[1], ui[0], ui[1]);
+    ContactPointInput in;
+    in.gap = p.gap;
+    in.normal = {p.normal[0], p.normal[1], 0.0};
+    in.curvature = p.curvature;
+    in.gap_start = gap_[i];
+    in.slip = {ui[0] - un[0] - dt * p.velocity[0], ui[1] - un[1] - dt * p.velocity[1], dim_ == 3 ? ui[2] - un[2] : 0.0};
+    in.friction_start = {friction_force_[i * 3], friction_force_[i * 3 + 1], friction_force_[i * 3 + 2]};
+    in.stiffness = stiffness_[i];
+    in.friction = friction_;
+    in.damping = damping_;
+    in.clearance = damping_clearance_;
+    in.dt = dt;
+    const ContactPointResponse r = implicit_contact_point(in);
+    for (int d = 0; d < 3; ++d) {
+      f[node * 3 + d] += r.force[d];
+      friction_trial_[i * 3 + d] = r.friction[d];
+    }
+    std::copy(r.tangent.begin(), r.tangent.end(), tangent.begin() + static_cast<std::ptrdiff_t>(i) * 9);
+    gap_trial_[i] = p.gap;
+    pressure_trial_[i] = r.normal_force / area_[i];
+    if (!r.in_contact) continue;
+    for (int d = 0; d < 3; ++d) {
+      s.normal_force[d] += r.normal_force * in.normal[d];
+      s.friction_force[d] += r.friction[d];
+    }
+    s.friction_work += r.slip_work;
+    s.penalty_energy += 0.5 * stiffness_[i] * p.gap * p.gap;
+    s.max_penetration = std::max(s.max_penetration, -p.gap);
+    ++s.nodes_in_contact;
+  }
+  sums_trial_ = s;
+}
+
+void MoldContact::commit_implicit() {
+  gap_.swap(gap_trial_);
+  pressure_.swap(pressure_trial_);
+  friction_force_.swap(friction_trial_);
+  std::copy(gap_.begin(), gap_.end(), gap_trial_.begin());  // the trial starts as the state
+  sums_ = sums_trial_;
+}
+
+void MoldContact::add_implicit_heat(const Model& m, double t, std::span<double> heat, std::span<double> slope,
+                                    bool trial_gaps) const {
+  const double tm = mold_temperature_(t);
+  const std::vector<double>& gaps = trial_gaps ? gap_trial_ : gap_;
+  for (std::size_t i = 0; i < nodes_.size(); ++i) {
+    const int node = nodes_[i];
+    const double ts = m.T[node];
+    const double h = conductance_(gaps[i], ts, tm);
+    heat[node] += h * (tm - ts) * area_[i];
+    slope[node] += area_[i] * (h - conductance_.strand_slope(gaps[i], ts, tm) * (tm - ts));
+  }
 }
 
 std::vector<MoldContact> make_mold_contacts(const std::vector<ContactConfig>& contacts, const Mesh& mesh,

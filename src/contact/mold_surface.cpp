@@ -93,14 +93,17 @@ MoldPoint MoldSurface::closest(double X, double Y, double ux, double uy) const {
   const bool at_vertex = (best.s <= 0.0 && best.segment > 0) ||
                          (best.s >= 1.0 && best.segment + 2 < static_cast<int>(current_.size()));
   const double dist = std::sqrt(best.distance2);
+  double curvature = 0.0;
   if (at_vertex && dist > 1e-14) {
     // Closest to an interior vertex: outside a convex corner the normal turns with the position.
     if (gap > 0.0) {
       nx = (x - cx) / dist, ny = (y - cy) / dist;
       gap = dist;
+      curvature = 1.0 / dist;
     }
   }
   MoldPoint p;
+  p.curvature = curvature;
   p.gap = gap;
   p.normal = {nx, ny};
   // Velocity of the material point of the mold at (cx, cy): taper shrink rate plus translation.

@@ -23,6 +23,9 @@ struct GapConductance {
 
   /// h_g, W/(m² K), for a gap d (m, negative = penetration, treated as closed) and temperatures in °C.
   double operator()(double gap, double strand_temperature, double mold_temperature) const;
+  /// ∂h_g/∂T_s at a fixed gap, W/(m² K²): the gas conductivity's slope (at the mean temperature, half of it) and
+  /// the radiation term's (the implicit heat Jacobian).
+  double strand_slope(double gap, double strand_temperature, double mold_temperature) const;
 };
 
 /// Air at 1 atm, W/(m K) vs °C: the Incropera Table A.4 points, 300–1500 K.

@@ -19,6 +19,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <span>
 #include <vector>
 
 #include "meniscus/contact/gap_conductance.hpp"
@@ -82,6 +83,25 @@ class MoldContact {
   /// Restores the mold state and this rank's share of the friction work; then load_node_state.
   void restore_mold(const std::array<double, 3>& state, double friction_work);
 
+  // The implicit step (contact/implicit_contact.hpp): the step's start state (gaps, pressures, friction forces)
+  // stays as it is while Newton iterates, until commit_implicit().
+  /// Moves the mold to time t (the end of the step about to be solved). set_mold_state(mold_state()) undoes it.
+  void move_mold(double t) {
+    if (t > mold_.time()) mold_.advance(mold_.time(), t - mold_.time());
+  }
+  void set_mold_state(const std::array<double, 3>& state) { mold_.restore(state[0], {state[1], state[2]}); }
+  /// At the displacements u (3 per node; model.u holds the step's start) over a step dt: the contact forces
+  /// added into f [node*3+d], and ∂f/∂u of each contact node (nodes() order, 9 each, row-major) into `tangent`.
+  void add_implicit_forces(const Model& model, std::span<const double> u, double dt, std::span<double> f,
+                           std::span<double> tangent);
+  /// The last add_implicit_forces becomes the state: gaps, pressures, friction forces and the sums.
+  void commit_implicit();
+  /// Gap heat Q_a = h_g (T_m − T_a) A_a at time t into heat [node] and −∂Q_a/∂T_a into slope [node], with the
+  /// committed gaps (staggered) or those of the last add_implicit_forces (`trial_gaps`, iterated coupling).
+  void add_implicit_heat(const Model& model, double t, std::span<double> heat, std::span<double> slope,
+                         bool trial_gaps) const;
+  bool has_friction() const { return friction_ > 0.0; }
+
   const std::vector<std::int32_t>& nodes() const { return nodes_; }
   const std::vector<double>& gap() const { return gap_; }            ///< m per contact node (> 0 open)
   const std::vector<double>& pressure() const { return pressure_; }  ///< Pa per contact node
@@ -97,6 +117,7 @@ class MoldContact {
   GapConductance conductance_;
   Table1D mold_temperature_;
   double friction_ = 0.1, penalty_scale_ = 1.0;
+  double damping_ = 0.0, damping_clearance_ = 1.0e-4;  ///< implicit viscous contact damping τ (s), d_c (m)
   int dim_ = 2;
   CornerSum sum_;
   std::vector<std::int32_t> nodes_;   ///< unique strand-surface nodes that this rank owns
@@ -116,6 +137,9 @@ class MoldContact {
   std::vector<double> gap_, pressure_;
   std::vector<double> friction_force_;  ///< f_t per node, 3 components
   ContactSums sums_;
+  // The implicit iterate (add_implicit_forces), committed by commit_implicit.
+  std::vector<double> gap_trial_, pressure_trial_, friction_trial_;
+  ContactSums sums_trial_;
 };
 
 /// One MoldContact per [[contact]] of the deck.

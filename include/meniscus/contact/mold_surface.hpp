@@ -23,6 +23,7 @@ struct MoldPoint {
   double gap = 0.0;                  ///< m, > 0 open, < 0 penetrating
   std::array<double, 2> normal{};    ///< unit, towards the strand
   std::array<double, 2> velocity{};  ///< mold velocity at the closest point, m/s
+  double curvature = 0.0;  ///< 1/|x − v| where the normal turns with x (open, outside a convex vertex), else 0, 1/m
 };
 
 class MoldSurface {
