@@ -2,6 +2,7 @@
 #include "meniscus/implicit/mechanics_implicit.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <variant>
 #include <vector>
@@ -25,10 +26,41 @@ struct GaussShape {
   }
 };
 
+/// r_a ← R r_a and K ← T K Tᵀ (T block-diagonal with R at the rotated nodes) for the nodes of a cell on skew
+/// planes; ne = n·D (+1 for e_z, which is not rotated).
+template <int D>
+void rotate_element(const MechanicsDofs& dofs, const std::int32_t* conn, int n, int ne, double* re, double* ke) {
+  for (int a = 0; a < n; ++a) {
+    const double* R = dofs.rotation_of(conn[a]);
+    if (!R) continue;
+    double t[D];
+    for (int i = 0; i < D; ++i) {
+      t[i] = 0.0;
+      for (int j = 0; j < D; ++j) t[i] += R[i * 3 + j] * re[a * D + j];
+    }
+    for (int i = 0; i < D; ++i) re[a * D + i] = t[i];
+    if (!ke) continue;
+    for (int c = 0; c < ne; ++c) {  // rows a·D … a·D + D − 1
+      for (int i = 0; i < D; ++i) {
+        t[i] = 0.0;
+        for (int j = 0; j < D; ++j) t[i] += R[i * 3 + j] * ke[(a * D + j) * ne + c];
+      }
+      for (int i = 0; i < D; ++i) ke[(a * D + i) * ne + c] = t[i];
+    }
+    for (int r = 0; r < ne; ++r) {  // columns
+      for (int i = 0; i < D; ++i) {
+        t[i] = 0.0;
+        for (int j = 0; j < D; ++j) t[i] += R[i * 3 + j] * ke[r * ne + a * D + j];
+      }
+      for (int i = 0; i < D; ++i) ke[r * ne + a * D + i] = t[i];
+    }
+  }
+}
+
 template <class M, int D>
 void assemble_block(Model& m, int block_index, Block& blk, MaterialPoints<M>& mp, const MechanicsDofs& dofs,
                     std::span<const double> u, double ez_global, double dt, std::span<double> residual,
-                    SparseMatrix* K, MechanicsAssembly& out) {
+                    SparseMatrix* K, std::span<double> magnitude, MechanicsAssembly& out) {
   constexpr int n = shape::Reference<D>::nodes;
   constexpr int max_points = 1 << D;
   static const GaussShape<D> gauss;
@@ -93,13 +125,19 @@ void assemble_block(Model& m, int block_index, Block& blk, MaterialPoints<M>& mp
     if (gps) edofs[n * D] = dofs.ez();
     double re[n * D + 1] = {};
     add_element_residual(cg, stress, khg, ue, gps, re);
-    for (int k = 0; k < ne; ++k) residual[edofs[k]] += re[k];
+    bool rotated = false;
+    if (!dofs.rotation.empty())
+      for (int a = 0; a < n; ++a) rotated = rotated || dofs.rotation[static_cast<std::size_t>(conn[a])] >= 0;
+    double ke[(n * D + 1) * (n * D + 1)];
     if (K) {
-      double ke[(n * D + 1) * (n * D + 1)];
       std::fill(ke, ke + ne * ne, 0.0);
       add_element_stiffness(cg, tangent[0].data(), khg, gps, ke);
-      K->add_block(edofs, ne, ke);
     }
+    if (rotated) rotate_element<D>(dofs, conn, n, ne, re, K ? ke : nullptr);
+    for (int k = 0; k < ne; ++k) residual[edofs[k]] += re[k];
+    if (!magnitude.empty())
+      for (int k = 0; k < ne; ++k) magnitude[edofs[k]] += std::abs(re[k]);
+    if (K) K->add_block(edofs, ne, ke);
   }
 }
 
@@ -130,8 +168,10 @@ SparseMatrix mechanics_matrix(const Model& m, const MechanicsDofs& dofs) {
 }
 
 MechanicsAssembly assemble_mechanics(Model& m, const MechanicsDofs& dofs, std::span<const double> u, double ez,
-                                     double dt, std::span<double> residual, SparseMatrix* K) {
+                                     double dt, std::span<double> residual, SparseMatrix* K,
+                                     std::span<double> magnitude) {
   std::fill(residual.begin(), residual.end(), 0.0);
+  std::fill(magnitude.begin(), magnitude.end(), 0.0);
   if (K) K->set_zero();
   MechanicsAssembly out;
   for (std::size_t bi = 0; bi < m.blocks.size(); ++bi) {
@@ -140,9 +180,9 @@ MechanicsAssembly assemble_mechanics(Model& m, const MechanicsDofs& dofs, std::s
         [&](auto& mp) {
           using M = typename std::decay_t<decltype(mp)>::model_type;
           if (m.dim == 2)
-            assemble_block<M, 2>(m, static_cast<int>(bi), b, mp, dofs, u, ez, dt, residual, K, out);
+            assemble_block<M, 2>(m, static_cast<int>(bi), b, mp, dofs, u, ez, dt, residual, K, magnitude, out);
           else
-            assemble_block<M, 3>(m, static_cast<int>(bi), b, mp, dofs, u, ez, dt, residual, K, out);
+            assemble_block<M, 3>(m, static_cast<int>(bi), b, mp, dofs, u, ez, dt, residual, K, magnitude, out);
         },
         b.material);
   }

@@ -90,6 +90,10 @@ void SparseMatrix::eliminate(std::span<const std::uint8_t> fixed) {
     }
 }
 
+void SparseMatrix::diagonal(std::span<double> d) const {
+  for (int j = 0; j < size(); ++j) d[static_cast<std::size_t>(j)] = matrix_.valuePtr()[position(j, j)];
+}
+
 void SparseMatrix::multiply(std::span<const double> x, std::span<double> y) const {
   std::fill(y.begin(), y.end(), 0.0);
   const int* inner = matrix_.innerIndexPtr();

@@ -60,12 +60,14 @@ void assemble_heat_jacobian(const Model& m, double dt, ImplicitHeatWorkspace& ws
       J.add(s.nodes[i], s.nodes[i], -s.area[i] * (s.h.slope(T) * (s.ambient - T) - s.h(T)));
     }
   }
-  // capacity: the slope of the table the iterate lives on, T(H), so that ΔH = (dH/dT) ΔT is Newton's step in H
+  // capacity: the slope of the table the iterate lives on, T(H), so that ΔH = (dH/dT) ΔT is Newton's step in H;
+  // and −∂Q/∂T of the gap heat (evaluate_heat_system left it in ws.contact_slope)
+  const bool gap_heat = !ws.contacts.empty();
   for (int i = 0; i < m.num_nodes; ++i) {
     const ThermalMaterial& mat = material_of(m, i);
     const double dtdh = mat.temperature_of_enthalpy.slope(ws.enthalpy[i]);
     ws.dhdt[i] = dtdh > 0.0 ? 1.0 / dtdh : mat.enthalpy.slope(m.T[i]);
-    J.add(i, i, m.capacity[i] * ws.dhdt[i] / dt);
+    J.add(i, i, m.capacity[i] * ws.dhdt[i] / dt + (gap_heat ? ws.contact_slope[i] : 0.0));
   }
   J.eliminate(ws.fixed);
 }
@@ -87,6 +89,7 @@ ImplicitHeatWorkspace make_implicit_heat_workspace(const Model& m, LinearSolverK
   ws.dhdt.resize(nodes);
   ws.history.reserve(256);
   ws.fixed.assign(nodes, 0);
+  ws.contact_slope.assign(nodes, 0.0);
   for (const FixedTemperature& ft : m.fixed_temperatures)
     for (int node : ft.nodes) ws.fixed[node] = 1;
   return ws;
@@ -96,6 +99,10 @@ double evaluate_heat_system(Model& m, double dt, double t_new, ImplicitHeatWorks
   for (int i = 0; i < m.num_nodes; ++i)
     if (!ws.fixed[i]) m.T[i] = material_of(m, i).temperature_of_enthalpy(ws.enthalpy[i]);
   compute_heat_flow(m, t_new);
+  if (!ws.contacts.empty()) {
+    std::fill(ws.contact_slope.begin(), ws.contact_slope.end(), 0.0);
+    for (const MoldContact& c : ws.contacts) c.add_implicit_heat(m, t_new, m.heat, ws.contact_slope, ws.trial_gaps);
+  }
   const double norm = heat_residual(m, dt, ws, ws.residual);
   if (jacobian) assemble_heat_jacobian(m, dt, ws);
   return norm;

@@ -19,7 +19,7 @@ ALLOWED = {
     "thermal": ["core", "mesh", "element", "material", "model"],
     "mechanics": ["core", "mesh", "element", "material", "model"],
     "contact": ["core", "mesh", "element", "material", "model"],
-    "implicit": ["core", "mesh", "element", "material", "model", "thermal", "mechanics"],
+    "implicit": ["core", "mesh", "element", "material", "model", "thermal", "mechanics", "contact"],
     "time": ["core"],
     "io": ["core", "mesh", "parallel"],
     "verification": ["core"],

@@ -34,6 +34,8 @@ class SparseMatrix {
   void add(int row, int col, double v);
   /// Zeroes the rows and columns of the DOFs with fixed[d] ≠ 0 and puts 1 on their diagonals (one pass).
   void eliminate(std::span<const std::uint8_t> fixed);
+  /// The diagonal entries (size() of them).
+  void diagonal(std::span<double> d) const;
   /// y = A x.
   void multiply(std::span<const double> x, std::span<double> y) const;
   /// max |A_ij − A_ji| / max |A_ij| (0 for a symmetric matrix).

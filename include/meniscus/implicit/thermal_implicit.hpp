@@ -3,7 +3,8 @@
 // (paper eqs. 12–13, with the explicit's lumped capacity):
 //
 //   R_a(H) = C_a (H_a − H_aⁿ)/Δt − Q_a(T(H)) = 0   at every free node,   T = T(H) node by node
-//   Q = the explicit's heat flow (thermal/heat_conduction.hpp: k(T̄_e) per cell, flux and convection at t_{n+1})
+//   Q = the explicit's heat flow (thermal/heat_conduction.hpp: k(T̄_e) per cell, flux and convection at t_{n+1}),
+//       and the gap heat of the mold contacts (contact/mold_contact.hpp) when the workspace names them
 //   [C (dH/dT)/Δt − ∂Q/∂T] ΔT = −R,   ΔH_a = (dH/dT)_a ΔT_a,   H ← H + ΔH,   T = T(H)
 //
 // The linear system is the paper's eq. 13 (Newton on the nodal temperatures with the consistent dH/dT), but
@@ -23,8 +24,10 @@
 #pragma once
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <vector>
 
+#include "meniscus/contact/mold_contact.hpp"
 #include "meniscus/implicit/linear_solver.hpp"
 #include "meniscus/implicit/sparse_matrix.hpp"
 #include "meniscus/model/model.hpp"
@@ -51,6 +54,11 @@ struct ImplicitHeatWorkspace {
   bool analyzed = false;
   std::vector<double> enthalpy, residual, step, dhdt, history;  ///< per node (history: per iteration)
   std::vector<std::uint8_t> fixed;  ///< 1 at prescribed-temperature nodes
+  /// Mold contacts whose gap heat Q = h_g (T_m − T) A enters R and its slope the Jacobian's diagonal, with their
+  /// committed gaps (staggered) or those of their last implicit force evaluation (`trial_gaps`).
+  std::span<const MoldContact> contacts;
+  bool trial_gaps = false;
+  std::vector<double> contact_slope;  ///< −∂Q/∂T of the gap heat per node, W/K
 };
 
 ImplicitHeatWorkspace make_implicit_heat_workspace(const Model& model, LinearSolverKind kind = default_general_solver());
