@@ -9,6 +9,7 @@
 
 #include "meniscus/core/error.hpp"
 #include "meniscus/parallel/distribution.hpp"
+#include "meniscus/solver/implicit_stepper.hpp"
 #include "meniscus/solver/simulation.hpp"
 
 namespace meniscus {
@@ -140,6 +141,7 @@ void Simulation::write_checkpoint(const std::filesystem::path& file) const {
         const std::uint64_t nc = contacts_.size();
         put(os, nc);
         for (std::size_t k = 0; k < nc; ++k) put(os, contact_heads[k]), put_bytes(os, contact_rows[k]);
+        if (implicit_) put(os, implicit_->state);  // the implicit step controller and counters, last
         if (!os) throw InputError("cannot write checkpoint " + tmp.string());
       }
       std::filesystem::rename(tmp, file);
@@ -235,6 +237,7 @@ void Simulation::read_checkpoint(const std::filesystem::path& file) {
     c.restore_mold({head[0], head[1], head[2]}, comm_.is_root() ? head[3] : 0.0);  // the total counted once
     c.load_node_state(state);
   }
+  if (implicit_) in.get(implicit_->state);
 }
 
 }  // namespace meniscus

@@ -15,6 +15,7 @@
 #include "meniscus/core/error.hpp"
 #include "meniscus/io/line_probe.hpp"
 #include "meniscus/io/results_writer.hpp"
+#include "meniscus/solver/implicit_stepper.hpp"
 #include "meniscus/solver/output_fields.hpp"
 #include "meniscus/solver/simulation.hpp"
 
@@ -50,6 +51,7 @@ std::string RunSummary::to_json() const {
   return fmt::format(
       "{{\n"
       "  \"status\": \"{}\",\n"
+      "  \"method\": \"{}\",\n{}"
       "  \"steps\": {},\n  \"thermal_substeps\": {},\n  \"end_time\": {:.17g},\n  \"wall_s\": {:.6g},\n"
       "  \"elements\": {},\n  \"nodes\": {},\n  \"dofs\": {},\n  \"ranks\": {},\n"
       "  \"ns_per_element_step\": {:.6g},\n  \"peak_rss_mb\": {:.6g},\n"
@@ -57,7 +59,13 @@ std::string RunSummary::to_json() const {
       "  \"energy\": {{\n    \"kinetic_J\": {:.9g},\n    \"strain_J\": {:.9g},\n    \"hourglass_J\": {:.9g},\n"
       "    \"plastic_work_J\": {:.9g},\n    \"boundary_heat_J\": {:.9g},\n    \"stored_enthalpy_change_J\": {:.9g}\n  }}\n"
       "}}\n",
-      status, steps, thermal_substeps, end_time, wall_s, elements, nodes, dofs, ranks, ns_per_element_step,
+      status, method,
+      method == "implicit"
+          ? fmt::format("  \"newton_iterations\": {},\n  \"heat_iterations\": {},\n  \"attempts\": {},\n"
+                        "  \"cutbacks\": {},\n  \"rejected_iterations\": {},\n",
+                        newton_iterations, heat_iterations, attempts, cutbacks, rejected_iterations)
+          : std::string(),
+      steps, thermal_substeps, end_time, wall_s, elements, nodes, dofs, ranks, ns_per_element_step,
       peak_rss_mb, energy.max_ke_se_ratio, energy.max_added_mass_ratio, energy.kinetic, energy.strain,
       energy.hourglass, energy.plastic_work, energy.boundary_heat, energy.stored_enthalpy_change);
 }
@@ -161,6 +169,12 @@ RunSummary Simulation::run(const RunOptions& opt) {
     sum.ns_per_element_step = run_steps > 0 ? wall * 1e9 / (static_cast<double>(run_steps) * sum.elements) : 0.0;
     sum.peak_rss_mb = comm_.max(peak_rss_mb());  // per rank: the largest
     sum.energy = energy_;
+    if (implicit_) {
+      const ImplicitCounters& k = implicit_->state.counters;
+      sum.method = "implicit";
+      sum.newton_iterations = k.newton_iterations, sum.heat_iterations = k.heat_iterations;
+      sum.attempts = k.attempts, sum.cutbacks = k.cutbacks, sum.rejected_iterations = k.rejected_iterations;
+    }
   };
   try {
     while (next_out < outs.size() && (stopping_early ? time_ < end : time_ < end * (1.0 - 1e-14))) {
@@ -169,7 +183,8 @@ RunSummary Simulation::run(const RunOptions& opt) {
         sum.status = "interrupted";
         break;
       }
-      if (take_snapshot || steps_ % 100 == 0) {
+      // An implicit step that fails leaves the model at its start: the snapshot of every step is the last good one.
+      if (take_snapshot || steps_ % 100 == 0 || implicit_) {
         take_snapshot = false;
         // Vector assignment reuses the storage after the first copy: no allocation in later passes.
         snapshot.u = model_.u, snapshot.v = model_.v, snapshot.T = model_.T;

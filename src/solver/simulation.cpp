@@ -12,14 +12,21 @@
 #include "meniscus/solver/boundary_cells.hpp"
 #include "meniscus/solver/build_model.hpp"
 #include "meniscus/solver/diagnostics.hpp"
+#include "meniscus/solver/implicit_stepper.hpp"
 #include "meniscus/thermal/heat_conduction.hpp"
 
 namespace meniscus {
 
 Simulation::Simulation(const Deck& deck, const Mesh& mesh, const Communicator& comm)
     : deck_(deck), mesh_(mesh), comm_(comm), global_sums_(comm) {
+  if (deck.time.method == TimeMethod::implicit_static && comm.size() > 1)
+    throw InputError(deck.time.method_where.str() + ": the implicit method runs on one rank (its sparse direct "
+                     "solvers are serial), not on " + std::to_string(comm.size()) +
+                     "; run it without mpirun, or use time.method = \"explicit\" to run in parallel");
   setup({});
 }
+
+Simulation::~Simulation() = default;
 
 void Simulation::setup(std::span<const int> weights) {
   dist_ = Distribution{};
@@ -86,6 +93,7 @@ void Simulation::initialize() {
   time_ = 0.0;
   dt_prev_ = 0.0;
   steps_ = 0;
+  if (tc.method == TimeMethod::implicit_static) implicit_ = std::make_unique<ImplicitStepper>(tc, m, contacts_);
 }
 
 void Simulation::update_cells(double dt) {
@@ -96,6 +104,7 @@ void Simulation::update_cells(double dt) {
 }
 
 void Simulation::step(double t_land) {
+  if (implicit_) return implicit_step(t_land);
   const StepChoice choice = choose_step(deck_.time, time_, dt_prev_, limits(), t_land - time_);
   if (choice.refusal != StepRefusal::none) throw NumericalError(refusal_message(choice));
   if (choice.rescale_masses) {

@@ -16,6 +16,7 @@
 // order that gives any rank count the serial bits.
 #pragma once
 #include <filesystem>
+#include <memory>
 #include <span>
 #include <string>
 #include <vector>
@@ -35,7 +36,10 @@
 
 namespace meniscus {
 
+class ImplicitStepper;
+
 struct RunSummary {
+  std::string method = "explicit";  ///< time.method
   long steps = 0;
   double end_time = 0.0, wall_s = 0.0, ns_per_element_step = 0.0, peak_rss_mb = 0.0;
   int elements = 0, nodes = 0, dofs = 0, ranks = 1;
@@ -43,6 +47,9 @@ struct RunSummary {
   bool interrupted = false;
   std::string status = "completed";  ///< completed | interrupted | failed: <reason>
   EnergyAudit energy;
+  // The implicit method: Newton iterations of the accepted steps, every try, the cut-backs, the linear solves of
+  // the failed tries.
+  long newton_iterations = 0, heat_iterations = 0, attempts = 0, cutbacks = 0, rejected_iterations = 0;
   std::string to_json() const;
 };
 
@@ -58,11 +65,15 @@ class Simulation {
   Simulation(const Deck& deck, const Mesh& mesh, const Communicator& comm);
   Simulation(const Simulation&) = delete;  // the contacts and the exchange refer to members
   Simulation& operator=(const Simulation&) = delete;
+  ~Simulation();
 
-  /// Sets the t = 0 state: stress-free material, tangents, masses, accelerations.
+  /// Sets the t = 0 state: stress-free material, tangents, masses, accelerations (and the implicit stepper).
   void initialize();
-  /// One explicit increment, shortened if needed to land exactly on `t_land`. Throws NumericalError.
+  /// One increment of the deck's method, shortened if needed to land exactly on `t_land`: the explicit one
+  /// below, or the implicit step (implicit_step.cpp). Throws NumericalError.
   void step(double t_land = unlimited);
+  /// The implicit stepper (time.method = "implicit"), else nullptr.
+  const ImplicitStepper* implicit() const { return implicit_.get(); }
   /// The whole run: outputs, probes, progress, checkpoints, summary.json. Returns the summary (run.cpp).
   RunSummary run(const RunOptions& options);
 
@@ -102,6 +113,9 @@ class Simulation {
   void setup(std::span<const int> weights);
   /// Partition weight of each local cell from the current temperatures (rebalance.cpp).
   std::vector<int> cell_weights() const;
+
+  /// One implicit step: tried, cut back and tried again until Newton converges, then committed (implicit_step.cpp).
+  void implicit_step(double t_land);
 
   // The kernels of the step, in the order they run (see the top of this file).
   StepLimits limits() const;
@@ -144,6 +158,7 @@ class Simulation {
   double initial_limit_ = unlimited;  ///< mechanical limit at t = 0 with every cell active (skip_liquid ignored)
   StableStep initial_local_;          ///< this rank's candidate for it
   std::vector<double> tie_momentum_;  ///< scratch of the mass-scaling pass, per tie
+  std::unique_ptr<ImplicitStepper> implicit_;  ///< time.method = "implicit" only
 };
 
 }  // namespace meniscus
