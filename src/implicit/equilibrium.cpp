@@ -184,7 +184,11 @@ EquilibriumAssembly assemble_equilibrium(Model& m, std::span<MoldContact> contac
   for (double v : s.magnitude) out.scale = std::max(out.scale, v);
   if (!tangent) {
     if (s.springs_set)
-      for (std::size_t e = 0; e < s.spring.size(); ++e) r[e] += s.spring[e] * (x[e] - s.x_start[e]);
+      for (std::size_t e = 0; e < s.spring.size(); ++e) {
+        const double f = s.spring[e] * (x[e] - s.x_start[e]);
+        r[e] += f;
+        out.spring_force = std::max(out.spring_force, std::abs(f));
+      }
     return out;
   }
   // (iii) the contact tangents −∂f_c/∂u, rotated like the forces (R K Rᵀ)
@@ -213,7 +217,9 @@ EquilibriumAssembly assemble_equilibrium(Model& m, std::span<MoldContact> contac
     s.fixed[e] = s.prescribed[e] || s.diagonal[e] == 0.0;
     if (!s.springs_set) s.spring[e] = s.fixed[e] ? 0.0 : s.stabilization * std::abs(s.diagonal[e]);
     if (s.spring[e] == 0.0) continue;
-    r[e] += s.spring[e] * (x[e] - s.x_start[e]);
+    const double f = s.spring[e] * (x[e] - s.x_start[e]);
+    r[e] += f;
+    out.spring_force = std::max(out.spring_force, std::abs(f));
     s.K.add(static_cast<int>(e), static_cast<int>(e), s.spring[e]);
   }
   s.springs_set = true;

@@ -13,7 +13,7 @@ namespace meniscus {
 void Simulation::implicit_step(double t_land) {
   ImplicitStepper& s = *implicit_;
   const ImplicitControl& c = deck_.time.implicit;
-  for (int cuts = 0;; ++cuts) {
+  for (;;) {
     const StepChoice choice = choose_implicit_step(s.state.control, t_land - time_);
     const double dt = choice.dt;
     const double t_new = choice.control == StepControl::landing ? t_land : time_ + dt;
@@ -22,9 +22,10 @@ void Simulation::implicit_step(double t_land) {
       ++s.state.counters.cutbacks;
       if (cut_back_implicit_step(c, dt, s.state.control)) continue;
       std::ostringstream m;
+      m.precision(10);
       m << "implicit step " << steps_ + 1 << " from t = " << time_ << " s did not converge at dt = " << dt
-        << " s after " << cuts << " cut-backs (the next, " << s.state.control.dt << " s, would be below time.min_dt = "
-        << c.min_dt << " s): " << s.describe_failure(model_, a);
+        << " s after " << s.state.control.cuts - 1 << " cut-backs in a row (the next, " << s.state.control.dt
+        << " s, would be below time.min_dt = " << c.min_dt << " s): " << s.describe_failure(model_, a);
       throw NumericalError(m.str());
     }
     // The solution becomes the state; the explicit kernel then gives the stresses, tangent moduli and energy

@@ -62,6 +62,7 @@ StepAttempt ImplicitStepper::attempt(Model& m, std::span<MoldContact> contacts, 
   auto assemble = [&](std::span<const double> x, std::span<double> r, SparseMatrix* K) {
     const EquilibriumAssembly e = assemble_equilibrium(m, contacts, system_, x, t_new, dt, r, K != nullptr);
     newton_.scale = e.scale;
+    a.spring_force = e.spring_force;
     return e.material.converged;
   };
   const int passes = control_.coupling == Coupling::iterated ? control_.coupling_iterations : 1;
@@ -88,6 +89,10 @@ StepAttempt ImplicitStepper::attempt(Model& m, std::span<MoldContact> contacts, 
     ++a.passes;
     if (!a.mechanics.converged()) {
       a.failure = AttemptFailure::mechanics;
+      break;
+    }
+    if (a.spring_force > control_.tolerance * newton_.scale) {  // the springs hold a load: no equilibrium
+      a.failure = AttemptFailure::stabilization;
       break;
     }
     if (pass == 0) continue;
@@ -133,6 +138,13 @@ std::string ImplicitStepper::describe_failure(const Model& m, const StepAttempt&
   if (a.failure == AttemptFailure::coupling) {
     s << "the iterated coupling did not settle within " << control_.coupling_iterations << " passes (time.coupling_tolerance "
       << control_.coupling_tolerance << " K)";
+    return s.str();
+  }
+  if (a.failure == AttemptFailure::stabilization) {
+    s << "the mechanics converged only with the stabilizing springs carrying " << a.spring_force
+      << " N, above the equilibrium tolerance " << control_.tolerance * newton_.scale
+      << " N: no equilibrium without them (a load past what the body can carry?); ‖r‖∞ (N): "
+      << history_text(newton_.history);
     return s.str();
   }
   const NewtonReport& r = a.mechanics;

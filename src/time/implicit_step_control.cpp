@@ -5,7 +5,7 @@
 
 namespace meniscus {
 
-ImplicitStepState first_implicit_step(const ImplicitControl& c) { return {std::min(c.initial_dt, c.max_dt), 0}; }
+ImplicitStepState first_implicit_step(const ImplicitControl& c) { return {std::min(c.initial_dt, c.max_dt), 0, 0}; }
 
 StepChoice choose_implicit_step(const ImplicitStepState& state, double dt_max) {
   StepChoice c;
@@ -18,6 +18,7 @@ StepChoice choose_implicit_step(const ImplicitStepState& state, double dt_max) {
 }
 
 void accept_implicit_step(const ImplicitControl& c, int iterations, ImplicitStepState& state) {
+  state.cuts = 0;
   state.easy_streak = iterations <= c.easy_iterations ? state.easy_streak + 1 : 0;
   if (state.easy_streak >= 2) {
     state.dt = std::min(c.growth * state.dt, c.max_dt);
@@ -28,6 +29,7 @@ void accept_implicit_step(const ImplicitControl& c, int iterations, ImplicitStep
 bool cut_back_implicit_step(const ImplicitControl& c, double dt_tried, ImplicitStepState& state) {
   state.dt = c.cutback * dt_tried;
   state.easy_streak = 0;
+  ++state.cuts;
   return state.dt >= c.min_dt;
 }
 

@@ -34,6 +34,8 @@ std::vector<ShortRun> shipped_cases() {
       {"weiner_boley_3d", "cases/weiner_boley_3d.toml", {"time.end=0.25"}, {0.1, 0.25}},
       {"solidifying_slab_steel", "cases/solidifying_slab_steel.toml", {"time.end=4.0"}, {3.0, 4.0}},
       {"billet", "cases/billet.toml", {"time.end=0.1"}, {0.05, 0.1}},
+      {"weiner_boley_2d_implicit", "cases/weiner_boley_2d_implicit.toml", {"time.end=0.5"}, {0.25, 0.5}},
+      {"weiner_boley_3d_implicit", "cases/weiner_boley_3d_implicit.toml", {"time.end=0.5"}, {0.25, 0.5}},
   };
 }
 

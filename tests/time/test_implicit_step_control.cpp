@@ -43,13 +43,17 @@ TEST(ImplicitStepControl, CutsBackAndStopsBelowTheMinimum) {
   EXPECT_TRUE(cut_back_implicit_step(c, 1e-4, s));
   EXPECT_DOUBLE_EQ(s.dt, 2.5e-5);
   EXPECT_EQ(s.easy_streak, 0);
+  EXPECT_EQ(s.cuts, 1);
   EXPECT_TRUE(cut_back_implicit_step(c, 4e-6, s));  // exactly the minimum is allowed
+  EXPECT_EQ(s.cuts, 2);
   EXPECT_FALSE(cut_back_implicit_step(c, 3.9e-6, s));
+  accept_implicit_step(c, 1, s);
+  EXPECT_EQ(s.cuts, 0);
 }
 
 TEST(ImplicitStepControl, LandsOnOutputTimesWithoutChangingTheController) {
   const ImplicitControl c = control();
-  ImplicitStepState s{1e-3, 0};
+  ImplicitStepState s{1e-3, 0, 0};
   const StepChoice far = choose_implicit_step(s, unlimited);
   EXPECT_EQ(far.control, StepControl::adaptive);
   EXPECT_DOUBLE_EQ(far.dt, 1e-3);

@@ -10,6 +10,7 @@
 // Like is compared with like: the one-point cells give their stress at the centroid, so the reference is taken
 // at the same centroids. The peak is located by a parabola through the largest cell and its neighbours, the zero
 // crossing by linear interpolation between centroids; the reference profile goes through the same estimators.
+// The implicit decks (cases/weiner_boley_{2d,3d}_implicit.toml) meet the same criteria.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -160,32 +161,23 @@ void expect_stress(const WeinerBoley& ref, const Profile& p, const std::vector<d
   EXPECT_LE(rms, 0.05) << name << " t = " << p.t;
 }
 
-}  // namespace
-
-TEST_F(WeinerBoleyFe, TemperatureMatchesNeumannAwayFromTheFront) {
-  for (const Profile& p : two_d_->profiles) expect_temperature(ref_, p, "2D");
-  for (const Profile& p : three_d_->profiles) expect_temperature(ref_, p, "3D");
+void expect_temperatures(const WeinerBoley& ref, const CaseResult& two_d, const CaseResult& three_d) {
+  for (const Profile& p : two_d.profiles) expect_temperature(ref, p, "2D");
+  for (const Profile& p : three_d.profiles) expect_temperature(ref, p, "3D");
 }
 
-TEST_F(WeinerBoleyFe, GeneralizedPlaneStrainStressMatchesReference) {
-  std::printf("2D: %ld steps, max KE/SE %.4f\n", two_d_->steps, two_d_->max_ke_se);
-  for (const Profile& p : two_d_->profiles) {
-    expect_stress(ref_, p, p.sy, "2D sigma_y");
-    expect_stress(ref_, p, p.sz, "2D sigma_z");
+void expect_stresses(const WeinerBoley& ref, const CaseResult& c, const char* name) {
+  std::printf("%s: %ld steps, max KE/SE %.4f\n", name, c.steps, c.max_ke_se);
+  const std::string y = std::string(name) + " sigma_y", z = std::string(name) + " sigma_z";
+  for (const Profile& p : c.profiles) {
+    expect_stress(ref, p, p.sy, y.c_str());
+    expect_stress(ref, p, p.sz, z.c_str());
   }
 }
 
-TEST_F(WeinerBoleyFe, TiedHexSliceStressMatchesReference) {
-  std::printf("3D: %ld steps, max KE/SE %.4f\n", three_d_->steps, three_d_->max_ke_se);
-  for (const Profile& p : three_d_->profiles) {
-    expect_stress(ref_, p, p.sy, "3D sigma_y");
-    expect_stress(ref_, p, p.sz, "3D sigma_z");
-  }
-}
-
-TEST_F(WeinerBoleyFe, TwoDAndThreeDAgree) {
+void expect_agreement(const WeinerBoley& ref, const CaseResult& two_d, const CaseResult& three_d) {
   for (std::size_t k = 0; k < std::size(kOutputTimes); ++k) {
-    const Profile &a = two_d_->profiles[k], &b = three_d_->profiles[k];
+    const Profile &a = two_d.profiles[k], &b = three_d.profiles[k];
     ASSERT_EQ(a.xc.size(), b.xc.size());
     double worst = 0.0;
     for (std::size_t i = 0; i < a.xc.size(); ++i) {
@@ -193,7 +185,48 @@ TEST_F(WeinerBoleyFe, TwoDAndThreeDAgree) {
       worst = std::max({worst, std::abs(a.sy[i] - b.sy[i]), std::abs(a.sz[i] - b.sz[i])});
     }
     std::printf("t = %g s: max |sigma_2D - sigma_3D| = %.4f MPa = %.3f %% of the peak\n", a.t, worst * 1e-6,
-                100 * worst / ref_.peak_tension());
-    EXPECT_LE(worst, 0.01 * ref_.peak_tension()) << "t = " << a.t;
+                100 * worst / ref.peak_tension());
+    EXPECT_LE(worst, 0.01 * ref.peak_tension()) << "t = " << a.t;
   }
 }
+
+}  // namespace
+
+TEST_F(WeinerBoleyFe, TemperatureMatchesNeumannAwayFromTheFront) { expect_temperatures(ref_, *two_d_, *three_d_); }
+
+TEST_F(WeinerBoleyFe, GeneralizedPlaneStrainStressMatchesReference) { expect_stresses(ref_, *two_d_, "2D"); }
+
+TEST_F(WeinerBoleyFe, TiedHexSliceStressMatchesReference) { expect_stresses(ref_, *three_d_, "3D"); }
+
+TEST_F(WeinerBoleyFe, TwoDAndThreeDAgree) { expect_agreement(ref_, *two_d_, *three_d_); }
+
+// The same cases by the implicit method (cases/weiner_boley_{2d,3d}_implicit.toml: backward-Euler heat, quasi-static
+// Newton mechanics, adaptive steps up to 0.05 s) against the same criteria.
+class WeinerBoleyFeImplicit : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    two_d_ = new CaseResult(run_case("weiner_boley_2d_implicit.toml"));
+    three_d_ = new CaseResult(run_case("weiner_boley_3d_implicit.toml"));
+  }
+  static void TearDownTestSuite() {
+    delete two_d_;
+    delete three_d_;
+  }
+  static CaseResult* two_d_;
+  static CaseResult* three_d_;
+  const WeinerBoley ref_{};
+};
+CaseResult* WeinerBoleyFeImplicit::two_d_ = nullptr;
+CaseResult* WeinerBoleyFeImplicit::three_d_ = nullptr;
+
+TEST_F(WeinerBoleyFeImplicit, TemperatureMatchesNeumannAwayFromTheFront) {
+  expect_temperatures(ref_, *two_d_, *three_d_);
+}
+
+TEST_F(WeinerBoleyFeImplicit, GeneralizedPlaneStrainStressMatchesReference) {
+  expect_stresses(ref_, *two_d_, "2D implicit");
+}
+
+TEST_F(WeinerBoleyFeImplicit, TiedHexSliceStressMatchesReference) { expect_stresses(ref_, *three_d_, "3D implicit"); }
+
+TEST_F(WeinerBoleyFeImplicit, TwoDAndThreeDAgree) { expect_agreement(ref_, *two_d_, *three_d_); }

@@ -22,7 +22,9 @@
 // quasi-static step gets a spring s_e (x_e − x_e^n) on every free equation instead, s_e = ε K_ee at the step's
 // first assembly (ε = time.stabilization), pulling towards the step's start. It changes a loaded equation's force
 // by ε K_ee Δx_e — a relative 1e-8 of its own stiffness by default — and bounds a floating mode's drift per step
-// by the residual's round-off over ε K_ee (docs/theory.md, "The implicit step").
+// by the residual's round-off over ε K_ee (docs/theory.md, "The implicit step"). The springs must not carry a
+// load: a converged step whose springs hold more than the equilibrium tolerance has no solution without them
+// (a load past the limit load), and the stepper treats it as not converged.
 #pragma once
 #include <cstdint>
 #include <span>
@@ -68,6 +70,7 @@ void expand_displacements(const EquilibriumSystem& system, std::span<const doubl
 struct EquilibriumAssembly {
   MechanicsAssembly material;  ///< the material update (local Newton failures)
   double scale = 0.0;          ///< the force scale: max over equations of Σ |element forces| + |loads|, N
+  double spring_force = 0.0;   ///< max |s_e (x_e − x_e^n)|: what the stabilizing springs carry, N
 };
 
 /// r(x) at t_new for a step dt (model.u and the contacts hold the step's start), and with `tangent` K(x) and the

@@ -46,13 +46,14 @@ struct ImplicitRunState {
   ImplicitCounters counters;
 };
 
-enum class AttemptFailure { none, heat, mechanics, coupling };
+enum class AttemptFailure { none, heat, mechanics, stabilization, coupling };
 
 struct StepAttempt {
   AttemptFailure failure = AttemptFailure::none;
   int iterations = 0;  ///< the larger of the heat and mechanics Newton iterations (summed over coupling passes)
   int heat_iterations = 0, newton_iterations = 0, passes = 0;
   double boundary_heat = 0.0;  ///< J that entered in the step (the last heat pass)
+  double spring_force = 0.0;   ///< what the stabilizing springs carry at the solution, N
   NewtonReport mechanics;
   bool converged() const { return failure == AttemptFailure::none; }
 };

@@ -22,6 +22,7 @@ namespace meniscus {
 struct ImplicitStepState {
   double dt = 0.0;       ///< the step to try next, before any landing cut, s
   int easy_streak = 0;   ///< consecutive easy steps just before it
+  int cuts = 0;          ///< cut-backs since the last accepted step
 };
 
 ImplicitStepState first_implicit_step(const ImplicitControl& control);
