@@ -241,7 +241,8 @@ constexpr KeyDescriptor schema[] = {
    "Newton iterations (heat, and mechanics) before the step is cut back."},
   {"time.tolerance", K::real, N::optional, "1.0e-6", "", Range{0.0, 1.0, true, true}, "",
    "Mechanical equilibrium: the largest free residual over the step's force scale (the largest nodal sum of "
-   "absolute element forces, loads, contact forces and reactions)."},
+   "absolute element forces, loads, contact forces and reactions, over the step's iterates). ABAQUS/Standard's "
+   "default is 5e-3 of its time-averaged force."},
   {"time.stabilization", K::real, N::optional, "1.0e-8", "", Range{0.0, 1.0, false, true}, "",
    "Springs ε K_ee (x_e − x_e^n) on every free equation, so that a solid part no condition holds (a shell floating "
    "on skipped liquid) has no rigid-body mode; ε K_ee Δx is the force error they add. 0: none."},

@@ -49,6 +49,7 @@ StepAttempt ImplicitStepper::attempt(Model& m, std::span<MoldContact> contacts, 
   std::copy(m.H.begin(), m.H.end(), H_start_.begin());
   for (std::size_t k = 0; k < contacts.size(); ++k) molds_[k] = contacts[k].mold_state();
   start_equilibrium_step(m, system_);
+  newton_.scale = 0.0;
   apply_kinematic_bcs(m, t, dt);
   predict_equilibrium(m, system_, dt, x_);
   HeatNewtonOptions heat_options;
@@ -61,7 +62,9 @@ StepAttempt ImplicitStepper::attempt(Model& m, std::span<MoldContact> contacts, 
   options.line_search = true;  // perfectly plastic points (a cell born at yield) make a full step overshoot
   auto assemble = [&](std::span<const double> x, std::span<double> r, SparseMatrix* K) {
     const EquilibriumAssembly e = assemble_equilibrium(m, contacts, system_, x, t_new, dt, r, K != nullptr);
-    newton_.scale = e.scale;
+    // The force scale of the step: the largest of its iterates (a cell that contracts freely ends with almost
+    // no force, the step's loads were not small).
+    newton_.scale = std::max(newton_.scale, e.scale);
     a.spring_force = e.spring_force;
     return e.material.converged;
   };
