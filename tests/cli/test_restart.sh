@@ -44,6 +44,21 @@ for t in 0.3 0.4; do
   [[ -n $a && -n $c ]] || { fail "no probe output at t = $t s in A ('$a') or C ('$c')"; continue; }
   cmp -s "$a" "$c" || fail "probe at t = $t s: $a and $c differ"
 done
+# The same for the implicit method: its step controller and Newton counters travel in the checkpoint, so the
+# restarted run takes the uninterrupted run's steps with the same bits.
+ideck=$SRC/cases/weiner_boley_2d_implicit.toml
+"$MENISCUS" run "$ideck" -q "${set_args[@]}" -o IA >IA.out 2>IA.err
+expect_rc 0 $? "implicit run IA (to 0.4 s)"
+"$MENISCUS" run "$ideck" -q "${set_args[@]}" --stop-time 0.2 -o IB >IB.out 2>IB.err
+expect_rc 0 $? "implicit run IB (--stop-time 0.2)"
+"$MENISCUS" run "$ideck" -q "${set_args[@]}" --restart IB -o IC >IC.out 2>IC.err
+expect_rc 0 $? "implicit run IC (--restart IB)"
+"$H5_STEPS" same-last IA/results.h5 IC/results.h5 || fail "the final steps of implicit IA and IC differ"
+"$H5_STEPS" same-at IA/results.h5 IC/results.h5 0.3 || fail "the t = 0.3 s outputs of implicit IA and IC differ"
+for key in steps newton_iterations heat_iterations cutbacks end_time; do
+  a=$(json_value IA/summary.json "$key") c=$(json_value IC/summary.json "$key")
+  [[ -n $a && $a == "$c" ]] || fail "implicit summary.json $key: IA '$a', IC '$c'"
+done
 # A checkpoint of another format version is refused with exit 2, saying so, and nothing is written.
 mkdir -p OLD && { printf 'MNSCKPT3'; head -c 64 B/checkpoint.bin | tail -c 56; } > OLD/checkpoint.bin
 "$MENISCUS" run "$deck" -q "${set_args[@]}" --restart OLD -o D >D.out 2>D.err
