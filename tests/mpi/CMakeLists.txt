@@ -24,6 +24,12 @@ add_test(NAME mpi_rebalance_billet
                  --set time.end=0.1 --set "output.times=[0.05,0.1]")
 set_tests_properties(mpi_rebalance_billet PROPERTIES LABELS "mpi" TIMEOUT 600 RUN_SERIAL TRUE)
 
+# The implicit method refuses more than one rank (exit 2, the deck's time.method named) and runs on one.
+add_test(NAME mpi_implicit_one_rank
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/implicit_one_rank.sh $<TARGET_FILE:meniscus_cli>
+                 ${CMAKE_CURRENT_BINARY_DIR}/mpi_implicit_one_rank ${PROJECT_SOURCE_DIR}/cases/weiner_boley_2d_implicit.toml)
+set_tests_properties(mpi_implicit_one_rank PROPERTIES LABELS "mpi" TIMEOUT 120 RUN_SERIAL TRUE)
+
 # Block row redistribution for the output slabs, on 1 and 3 ranks.
 meniscus_add_test(NAME test_row_blocks SOURCES test_row_blocks.cpp LIBS meniscus_parallel LABELS mpi)
 add_test(NAME test_row_blocks_np3 COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 3 ${MPIEXEC_PREFLAGS}
