@@ -8,23 +8,12 @@
 #include <vector>
 
 #include "meniscus/element/element_stiffness.hpp"
+#include "meniscus/element/point_kinematics.hpp"
 #include "meniscus/mesh/reference_cell.hpp"
 #include "meniscus/material/tangent.hpp"
 
 namespace meniscus {
 namespace {
-
-/// Shape values at the 2^D Gauss points (the full-integration point temperatures, as the explicit kernel).
-template <int D>
-struct GaussShape {
-  double N[1 << D][1 << D];
-  GaussShape() {
-    for (int q = 0; q < (1 << D); ++q) {
-      const auto p = shape::gauss_point<D>(q);
-      shape::values<D>(p.data(), N[q]);
-    }
-  }
-};
 
 /// r_a ← R r_a and K ← T K Tᵀ (T block-diagonal with R at the rotated nodes) for the nodes of a cell on skew
 /// planes; ne = n·D (+1 for e_z, which is not rotated).
@@ -63,7 +52,7 @@ void assemble_block(Model& m, int block_index, Block& blk, MaterialPoints<M>& mp
                     SparseMatrix* K, std::span<double> magnitude, MechanicsAssembly& out) {
   constexpr int n = shape::Reference<D>::nodes;
   constexpr int max_points = 1 << D;
-  static const GaussShape<D> gauss;
+  const GaussShape<D>& gauss = gauss_shape<D>();
   const ElementGeometry& g = blk.geometry;
   const int np = g.points;
   const double liquidus = m.thermal_materials[blk.thermal_material].liquidus;

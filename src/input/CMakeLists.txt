@@ -5,8 +5,11 @@ add_library(meniscus_input STATIC
   parse_deck.cpp
   material_tables.cpp
   validate_deck_against_mesh.cpp
-  describe_deck.cpp)
+  describe_deck.cpp
+  source_map.cpp
+  sanity_checks.cpp
+  mold_placement.cpp)
 target_include_directories(meniscus_input PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(meniscus_input PUBLIC meniscus_core meniscus_material meniscus_mesh
+target_link_libraries(meniscus_input PUBLIC meniscus_core meniscus_material meniscus_mesh meniscus_contact
                       PRIVATE tomlplusplus::tomlplusplus fmt::fmt meniscus_warnings)
 # meniscus_material: model = "steel" generates its tables with apply_steel_grade and resolve_steel_tables.

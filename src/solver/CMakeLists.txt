@@ -16,7 +16,12 @@ add_library(meniscus_solver STATIC
   run.cpp
   checkpoint.cpp
   rebalance.cpp
-  load_case.cpp)
+  load_case.cpp
+  preflight.cpp
+  progress.cpp
+  run_folder.cpp
+  checkpoint_identity.cpp
+  shell_fronts.cpp)
 target_include_directories(meniscus_solver PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(meniscus_solver PUBLIC meniscus_implicit meniscus_thermal meniscus_mechanics meniscus_contact meniscus_time
                       meniscus_model meniscus_element meniscus_material meniscus_io meniscus_mesh meniscus_input

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // A [[contact]] of the deck: a rigid mold wall against the strand's outer surface, node-to-polyline penalty
-// contact with Coulomb friction and the gap-dependent heat transfer of Koric, Hibbeler & Thomas (2009) eq. 28.
-// The polyline lies in the x-y plane; in 3D it is extruded along z.
+// contact with Coulomb friction and the gap-dependent heat transfer of Koric, Hibbeler & Thomas (2009) eq. 28, or
+// a prescribed heat flux or coefficient (a measured mold profile) in its place. The polyline lies in the x-y
+// plane; in 3D it is extruded along z.
 #pragma once
 #include <array>
 #include <string>
@@ -11,6 +12,9 @@
 #include "meniscus/core/table.hpp"
 
 namespace meniscus {
+
+/// How heat crosses a contact: the gap law of eq. 28, or a measured profile that replaces it.
+enum class ContactHeat { gap_law, flux, coefficient };
 
 struct ContactConfig {
   SourceRef where;
@@ -27,6 +31,10 @@ struct ContactConfig {
   Table1D gas_conductivity;         ///< W/(m K) vs mean gap temperature °C (default: air, Incropera)
   double contact_resistance = 0.0;  ///< R_c, m² K/W
   double strand_emissivity = 0.8, mold_emissivity = 0.5;
+  ContactHeat heat = ContactHeat::gap_law;
+  Table1D heat_flux;                  ///< W/m² out of the strand vs time s (heat = flux)
+  Table1D heat_transfer_coefficient;  ///< W/(m² K) vs time s: q = h (T_mold − T) into the strand (heat = coefficient)
+  bool adjust = false;                ///< move a mold that starts inside the strand out to touch it (mold_placement.hpp)
   double damping = 0.0;               ///< τ, s: implicit viscous contact damping −τ k ġ n (0: none)
   double damping_clearance = 1.0e-4;  ///< m: the damping fades from full at contact to none at this gap
 };

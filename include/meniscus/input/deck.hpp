@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "meniscus/contact/contact_config.hpp"
+#include "meniscus/input/source_map.hpp"
 #include "meniscus/io/output_config.hpp"
 #include "meniscus/material/material_config.hpp"
 #include "meniscus/mesh/mesh_config.hpp"
@@ -33,6 +34,9 @@ struct Deck {
   TimeControl time;
   OutputConfig output;
   ParallelConfig parallel;
+  SourceMap sources;               ///< where each given key is (for checks made after parsing)
+  std::vector<std::string> notes;     ///< what set-up changed that the user should hear of (dropped output times)
+  std::vector<std::string> warnings;  ///< implausible values found at set-up, each "where: key: what" (sanity_checks.hpp)
 
   const MaterialConfig* find_material(const std::string& name) const {
     for (const auto& m : materials) if (m.name == name) return &m;
