@@ -4,10 +4,13 @@
 // change. Against the closed forms of Carslaw & Jaeger (§2.5, §2.7) for the surface temperature,
 //   constant flux q out of the surface:   T_s(t) = T_0 − (2q/k) √(κt/π)
 //   coefficient h to a sink at T_m:       T_s(t) = T_m + (T_0 − T_m) exp(β²) erfc(β),  β = h√(κt)/k
-// and the heat balance: the boundary heat of a prescribed flux is exactly −q A t.
+// and the heat balance: the boundary heat of a prescribed flux is exactly −q A t. The implicit method (backward
+// Euler, steps up to 2 ms) meets the same criteria: its contact heat follows the same mode (measured: 0.033 °C
+// off for the flux, 0.090 °C for the coefficient; 0.126 and 0.41 °C with steps up to 10 ms, first order).
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <vector>
 
@@ -27,14 +30,21 @@ struct Result {
   std::vector<double> flux, conductance, node_temperature;  ///< the contact's output fields, per contact node
 };
 
-Result run(const ContactConfig& contact, double end) {
+Result run(const ContactConfig& contact, double end, TimeMethod method) {
   const Mesh mesh = make_box_mesh(BoxSpec{{300, 1, 1}, {L, H, 1}, {0, 0, 0}, 2});
   test::SimpleMaterial s;
   s.conductivity = k, s.density = rho, s.specific_heat = cp;
   Deck d = test::make_deck(test::make_material(s));
   d.initial.temperature = T0;
   d.time.end_time = end;
-  d.time.target_dt = Table1D(1e-4);
+  d.time.method = method;
+  if (method == TimeMethod::explicit_dynamic) {
+    d.time.target_dt = Table1D(1e-4);
+  } else {
+    d.time.bulk_viscosity = 0.0;
+    d.time.implicit.initial_dt = 1e-4;
+    d.time.implicit.max_dt = 2e-3;
+  }
   d.contacts.push_back(contact);
   Simulation sim(d, mesh, Communicator::world());
   const RunSummary sum = sim.run(RunOptions{.output_dir = {}, .restart_dir = {}, .progress = false});
@@ -56,43 +66,55 @@ ContactConfig mold_at_a_distance() {
   return c;
 }
 
+constexpr TimeMethod kMethods[] = {TimeMethod::explicit_dynamic, TimeMethod::implicit_static};
+
 TEST(PrescribedHeat, ConstantFluxFollowsTheSemiInfiniteSolution) {
   const double q = 1e6, t = 1.0;
-  ContactConfig c = mold_at_a_distance();
-  c.heat = ContactHeat::flux;
-  c.heat_flux = Table1D(q);
-  const Result r = run(c, t);
-  const double exact = T0 - 2.0 * q / k * std::sqrt(kappa * t / std::numbers::pi);  // 904.77 °C
-  // Measured: 0.008 °C off a 95 °C drop with 0.1 mm cells (the lumped surface node); 1e-3 of the drop allowed.
-  EXPECT_NEAR(r.surface_temperature, exact, 1e-3 * (T0 - exact)) << "exact " << exact;
-  EXPECT_NEAR(r.boundary_heat, -q * H * t, 1e-9 * q * H * t);
-  // The heat_flux output is the prescribed flux at every contact node; no conductance without a mold temperature.
-  ASSERT_EQ(r.flux.size(), 2u);
-  for (std::size_t i = 0; i < r.flux.size(); ++i) {
-    EXPECT_EQ(r.flux[i], q);
-    EXPECT_EQ(r.conductance[i], 0.0);
+  for (TimeMethod method : kMethods) {
+    SCOPED_TRACE(method == TimeMethod::implicit_static ? "implicit" : "explicit");
+    ContactConfig c = mold_at_a_distance();
+    c.heat = ContactHeat::flux;
+    c.heat_flux = Table1D(q);
+    const Result r = run(c, t, method);
+    const double exact = T0 - 2.0 * q / k * std::sqrt(kappa * t / std::numbers::pi);  // 904.77 °C
+    // Measured: 0.008 °C off a 95 °C drop with 0.1 mm cells (the lumped surface node); 1e-3 of the drop allowed.
+    EXPECT_NEAR(r.surface_temperature, exact, 1e-3 * (T0 - exact)) << "exact " << exact;
+    EXPECT_NEAR(r.boundary_heat, -q * H * t, 1e-9 * q * H * t);
+    // The heat_flux output is the prescribed flux at every contact node; no conductance without a mold temperature.
+    ASSERT_EQ(r.flux.size(), 2u);
+    for (std::size_t i = 0; i < r.flux.size(); ++i) {
+      EXPECT_EQ(r.flux[i], q);
+      EXPECT_EQ(r.conductance[i], 0.0);
+    }
+    std::printf("%s, flux: surface %.4f degC, exact %.4f degC\n",
+                method == TimeMethod::implicit_static ? "implicit" : "explicit", r.surface_temperature, exact);
   }
 }
 
 TEST(PrescribedHeat, ConstantCoefficientFollowsTheSemiInfiniteSolution) {
   const double h = 5000.0, tm = 150.0, t = 1.0;
-  ContactConfig c = mold_at_a_distance();
-  c.heat = ContactHeat::coefficient;
-  c.heat_transfer_coefficient = Table1D(h);
-  c.mold_temperature = Table1D(tm);
-  const Result r = run(c, t);
-  const double beta = h * std::sqrt(kappa * t) / k;
-  const double exact = tm + (T0 - tm) * std::exp(beta * beta) * std::erfc(beta);  // 709.29 °C
-  EXPECT_NEAR(r.surface_temperature, exact, 1e-3 * (T0 - exact)) << "exact " << exact;  // measured 0.004 °C
-  // The heat out lies between the two bounds of the surface temperature history: h A t (T_s − T_m) at the
-  // final and at the initial surface temperature.
-  EXPECT_LT(-r.boundary_heat, h * H * t * (T0 - tm));
-  EXPECT_GT(-r.boundary_heat, h * H * t * (r.surface_temperature - tm));
-  // The outputs: the prescribed coefficient, and q = h (T − T_mold) out of the strand at each node.
-  ASSERT_EQ(r.flux.size(), 2u);
-  for (std::size_t i = 0; i < r.flux.size(); ++i) {
-    EXPECT_EQ(r.conductance[i], h);
-    EXPECT_DOUBLE_EQ(r.flux[i], h * (r.node_temperature[i] - tm));
+  for (TimeMethod method : kMethods) {
+    SCOPED_TRACE(method == TimeMethod::implicit_static ? "implicit" : "explicit");
+    ContactConfig c = mold_at_a_distance();
+    c.heat = ContactHeat::coefficient;
+    c.heat_transfer_coefficient = Table1D(h);
+    c.mold_temperature = Table1D(tm);
+    const Result r = run(c, t, method);
+    const double beta = h * std::sqrt(kappa * t) / k;
+    const double exact = tm + (T0 - tm) * std::exp(beta * beta) * std::erfc(beta);  // 709.29 °C
+    EXPECT_NEAR(r.surface_temperature, exact, 1e-3 * (T0 - exact)) << "exact " << exact;  // measured 0.004 °C
+    // The heat out lies between the two bounds of the surface temperature history: h A t (T_s − T_m) at the
+    // final and at the initial surface temperature.
+    EXPECT_LT(-r.boundary_heat, h * H * t * (T0 - tm));
+    EXPECT_GT(-r.boundary_heat, h * H * t * (r.surface_temperature - tm));
+    // The outputs: the prescribed coefficient, and q = h (T − T_mold) out of the strand at each node.
+    ASSERT_EQ(r.flux.size(), 2u);
+    for (std::size_t i = 0; i < r.flux.size(); ++i) {
+      EXPECT_EQ(r.conductance[i], h);
+      EXPECT_DOUBLE_EQ(r.flux[i], h * (r.node_temperature[i] - tm));
+    }
+    std::printf("%s, coefficient: surface %.4f degC, exact %.4f degC\n",
+                method == TimeMethod::implicit_static ? "implicit" : "explicit", r.surface_temperature, exact);
   }
 }
 
