@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The implicit step as the Simulation takes it (docs/theory.md, "The implicit step"): the step control of
+// The implicit step as the Simulation takes it (docs/implicit.md, "The implicit step"): the step control of
 // time/implicit_step_control.hpp around ImplicitStepper::attempt, then the same commit, energy audit and
 // counters as the explicit increment, so that outputs, probes, checkpoints and summary.json are shared.
 #include <sstream>

@@ -22,7 +22,7 @@
 // quasi-static step gets a spring s_e (x_e − x_e^n) on every free equation instead, s_e = ε K_ee at the step's
 // first assembly (ε = time.stabilization), pulling towards the step's start. It changes a loaded equation's force
 // by ε K_ee Δx_e — a relative 1e-8 of its own stiffness by default — and bounds a floating mode's drift per step
-// by the residual's round-off over ε K_ee (docs/theory.md, "The implicit step"). The springs must not carry a
+// by the residual's round-off over ε K_ee (docs/implicit.md, "The implicit step"). The springs must not carry a
 // load: a converged step whose springs hold more than the equilibrium tolerance has no solution without them
 // (a load past the limit load), and the stepper treats it as not converged.
 #pragma once

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The implicit step (docs/theory.md, "The implicit step"): backward-Euler heat, then quasi-static mechanics, on
+// The implicit step (docs/implicit.md, "The implicit step"): backward-Euler heat, then quasi-static mechanics, on
 // the same Model, kernels and contacts as the explicit increment, tried from the step's start state and cut
 // back when a Newton solve fails.
 //
