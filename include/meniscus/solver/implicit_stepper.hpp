@@ -13,8 +13,8 @@
 //                    state were never touched
 //
 // Staggered coupling is the default: the gap of the heat solve is the one at t_n. The mechanics feeds back into
-// the heat only through the gap, so this lags one step there and nowhere else (docs/explicit-vs-implicit.md
-// measures it against the iterated coupling). The whole stepper is scratch sized once; within a step only the
+// the heat only through the gap, so this lags one step there and nowhere else; without contact the two couplings
+// are the same solution (time.coupling = "iterated" repeats both until T settles). The whole stepper is scratch sized once; within a step only the
 // direct solvers allocate (their numeric factors, every factorization).
 #pragma once
 #include <array>
