@@ -11,6 +11,7 @@
 //   ties (u64 count, then force and mass per tie)
 //   nodes, then per block its cells and material states, then per contact its head and node rows: each an array
 //     of rows in global order (u64 byte count + bytes)
+//   with the implicit stepper, its step controller and counters
 //   the FNV-1a checksum (u64) of every byte before it
 // Writing goes through checkpoint.bin.tmp, fsync and rename (durable_file.hpp): a run killed or out of disk while
 // writing keeps its previous checkpoint whole. Reading first verifies the checksum over the whole file, so a
@@ -30,6 +31,7 @@
 #include "meniscus/io/durable_file.hpp"
 #include "meniscus/parallel/distribution.hpp"
 #include "meniscus/solver/checkpoint_identity.hpp"
+#include "meniscus/solver/implicit_stepper.hpp"
 #include "meniscus/solver/simulation.hpp"
 
 namespace meniscus {
@@ -215,6 +217,7 @@ void Simulation::write_checkpoint(const std::filesystem::path& file) const {
       for (std::size_t b = 0; b < cells.size(); ++b) os.array(cells[b]), os.array(states[b]);
       os.put(static_cast<std::uint64_t>(contacts_.size()));
       for (std::size_t k = 0; k < contacts_.size(); ++k) os.put(contact_heads[k]), os.array(contact_rows[k]);
+      if (implicit_) os.put(implicit_->state);  // the implicit step controller and counters, last
       os.finish();
     } catch (const std::exception& ex) {
       error = ex.what();
@@ -333,6 +336,11 @@ void Simulation::read_checkpoint(const std::filesystem::path& file) {
     }
     c.restore_mold({chead[0], chead[1], chead[2]}, comm_.is_root() ? chead[3] : 0.0);  // the total counted once
     c.load_node_state(state);
+  }
+  if (implicit_) {
+    in.get(implicit_->state);
+    if (!(std::isfinite(implicit_->state.control.dt) && implicit_->state.control.dt >= 0.0))
+      throw InputError(in.name + ": checkpoint holds a bad implicit step");
   }
   if (in.left != 0) throw InputError(fmt::format("{}: checkpoint has {} bytes more than this deck and mesh need", in.name, in.left));
 }
