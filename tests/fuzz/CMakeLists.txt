@@ -21,7 +21,9 @@ foreach(h IN ITEMS deck overrides msh checkpoint)
     add_test(NAME fuzz_smoke_${h}
              COMMAND ${MENISCUS_BASH} -c "mkdir -p '${work}/new' && exec \"$0\" -max_total_time=3 -timeout=20 \
 -rss_limit_mb=4096 -print_final_stats=1 -detect_leaks=0 -artifact_prefix='${work}/' '${work}/new' '${corpus}'" $<TARGET_FILE:${target}>)
-    set_tests_properties(fuzz_smoke_${h} PROPERTIES TIMEOUT 300 LABELS fuzz)
+    # Open MPI's own SIGABRT handler would keep libFuzzer from saving the input of a crash.
+    set_tests_properties(fuzz_smoke_${h} PROPERTIES TIMEOUT 300 LABELS fuzz
+                         ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_opal_signal=")
   else()
     set(target fuzz_${h}_replay)
     add_executable(${target} fuzz_${h}.cpp replay_main.cpp)
