@@ -133,10 +133,12 @@ void verify_checksum(std::ifstream& is, const std::string& name, std::uint64_t s
 }
 
 bool finite_scalars(const Scalars& s) {
-  for (double v : {s.time, s.dt_prev, s.dt_nominal, s.enthalpy0, s.ke_checkpoint, s.added_mass_ratio, s.mech_dt,
-                   s.thermal_dt, s.gps_force, s.gps_stiffness, s.oop_strain, s.oop_rate, s.oop_acceleration,
-                   s.oop_mass, s.oop_stiffness, s.oop_force})
+  for (double v : {s.time, s.enthalpy0, s.ke_checkpoint, s.added_mass_ratio, s.gps_force, s.gps_stiffness,
+                   s.oop_strain, s.oop_rate, s.oop_acceleration, s.oop_mass, s.oop_stiffness, s.oop_force})
     if (!std::isfinite(v)) return false;
+  // Steps and step limits may be `unlimited` (+inf: the implicit method has no stability limit), never NaN or < 0.
+  for (double v : {s.dt_prev, s.dt_nominal, s.mech_dt, s.thermal_dt})
+    if (std::isnan(v) || v < 0.0) return false;
   return s.time >= 0.0 && s.steps >= 0 && s.steps_since_scaling >= 0 && s.thermal_substeps >= 0;
 }
 
