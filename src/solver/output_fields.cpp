@@ -2,17 +2,18 @@
 #include "meniscus/solver/output_fields.hpp"
 
 #include <algorithm>
+#include <array>
 #include <string_view>
 
+#include "meniscus/mechanics/stress_measures.hpp"
 #include "meniscus/solver/output_rows.hpp"
 #include "meniscus/solver/simulation.hpp"
 
 namespace meniscus {
 namespace {
 
-bool wants(const OutputConfig& out, std::string_view name) {
-  return std::find(out.fields.begin(), out.fields.end(), name) != out.fields.end();
-}
+constexpr const char* principal_names[] = {"principal_stress_1", "principal_stress_2", "principal_stress_3"};
+
 
 }  // namespace
 
@@ -57,26 +58,43 @@ void OutputFields::collect(const Simulation& sim, const OutputConfig& out, bool 
                          : gather_node_field(sim.comm(), sim.distribution(), sim.global_mesh(), local, comps);
     fields.push_back(std::move(f));
   };
-  if (wants(out, "temperature")) add("temperature", m.T, 1, false);
-  if (wants(out, "displacement")) add("displacement", m.u, 3, false);
-  if (wants(out, "velocity")) add("velocity", m.v, 3, false);
-  if (wants(out, "stress")) add("stress", cell_stress(m), 6, true);
+  if (out.wants("temperature")) add("temperature", m.T, 1, false);
+  if (out.wants("displacement")) add("displacement", m.u, 3, false);
+  if (out.wants("velocity")) add("velocity", m.v, 3, false);
+  if (out.wants("stress")) add("stress", cell_stress(m), 6, true);
+  if (out.wants("von_mises_stress") || out.wants("principal_stress")) {
+    std::vector<double> vm;
+    std::array<std::vector<double>, 3> principal;
+    stress_measures(cell_stress(m), vm, principal);
+    if (out.wants("von_mises_stress")) add("von_mises_stress", vm, 1, true);
+    if (out.wants("principal_stress"))
+      for (int k = 0; k < 3; ++k) add(principal_names[k], principal[k], 1, true);
+  }
   std::vector<double> e, l;
   gather_point_outputs(m, e, l);
-  if (wants(out, "equivalent_plastic_strain")) add("equivalent_plastic_strain", e, 1, true);
-  if (wants(out, "active_law")) add("active_law", l, 1, true);
-  if (wants(out, "liquid_fraction")) add("liquid_fraction", cell_liquid_fraction(m), 1, true);
-  if (wants(out, "gap") || wants(out, "contact_pressure")) {
+  if (out.wants("equivalent_plastic_strain")) add("equivalent_plastic_strain", e, 1, true);
+  if (out.wants("active_law")) add("active_law", l, 1, true);
+  if (out.wants("liquid_fraction")) add("liquid_fraction", cell_liquid_fraction(m), 1, true);
+  if (out.wants("gap") || out.wants("contact_pressure")) {
     std::vector<double> g(m.num_nodes, 0.0), p(m.num_nodes, 0.0);
     for (const MoldContact& c : sim.contacts())
       for (std::size_t k = 0; k < c.nodes().size(); ++k) {
         g[c.nodes()[k]] = c.gap()[k];
         p[c.nodes()[k]] = c.pressure()[k];
       }
-    if (wants(out, "gap")) add("gap", g, 1, false);
-    if (wants(out, "contact_pressure")) add("contact_pressure", p, 1, false);
+    if (out.wants("gap")) add("gap", g, 1, false);
+    if (out.wants("contact_pressure")) add("contact_pressure", p, 1, false);
   }
-  if (wants(out, "mass_scaling")) {
+  if (out.wants("heat_flux") || out.wants("gap_conductance")) {
+    std::vector<double> q(m.num_nodes, 0.0), h(m.num_nodes, 0.0), cq, ch;
+    for (const MoldContact& c : sim.contacts()) {
+      c.surface_heat(m, sim.time(), cq, ch);
+      for (std::size_t k = 0; k < c.nodes().size(); ++k) q[c.nodes()[k]] = cq[k], h[c.nodes()[k]] = ch[k];
+    }
+    if (out.wants("heat_flux")) add("heat_flux", q, 1, false);
+    if (out.wants("gap_conductance")) add("gap_conductance", h, 1, false);
+  }
+  if (out.wants("mass_scaling")) {
     std::vector<double> ms(m.num_cells, 1.0);
     for (const Block& b : m.blocks)
       for (int c = 0; c < b.num_cells(); ++c) ms[b.first_cell + c] = b.scaled_density[c] / b.density;

@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: MIT
 // The deck's [output] table: when results are written, which fields, and the line probes.
 #pragma once
+#include <algorithm>
 #include <array>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "meniscus/core/source_ref.hpp"
@@ -22,6 +24,10 @@ struct OutputConfig {
   std::vector<std::string> fields{"temperature", "displacement", "stress", "equivalent_plastic_strain",
                                   "liquid_fraction"};
   std::vector<ProbeConfig> probes;
+
+  bool wants(std::string_view field) const {
+    return std::find(fields.begin(), fields.end(), field) != fields.end();
+  }
 };
 
 }  // namespace meniscus

@@ -28,9 +28,16 @@ struct ElasticProperties {
   Table1D thermal_strain;  ///< linear thermal strain ε_th vs °C (0 at the reference temperature, eq. 27)
 };
 
-/// Plain-carbon steel: constitutive laws and generated property tables (docs/materials.md).
+/// Plain-carbon steel: constitutive laws and generated property tables (docs/materials.md). The composition gives
+/// the solidus and liquidus when neither the deck nor a grade does (Won & Thomas 2001,
+/// material/steel_solidification.hpp).
 struct SteelConfig {
   double carbon = 0.27;                  ///< wt% C
+  double manganese = 1.52;               ///< wt% Mn
+  double silicon = 0.34;                 ///< wt% Si
+  double phosphorus = 0.015;             ///< wt% P
+  double sulfur = 0.012;                 ///< wt% S
+  double cooling_rate = 10.0;            ///< °C/s through the mushy zone, for the computed solidus
   double liquid_yield_stress = 0.01e6;   ///< Pa, the near-zero-strength J2 model above the solidus
   double ferrite_switch = 0.10;          ///< δ law when (δ+α) > this fraction of the solid
   Table1D ferrite_fraction;              ///< optional user curve: (δ+α) share of the solid vs °C
