@@ -4,6 +4,7 @@
 #include <cmath>
 #include <variant>
 
+#include "internal_force_reduced.hpp"
 #include "meniscus/element/point_kinematics.hpp"
 
 namespace meniscus {
@@ -194,7 +195,9 @@ void compute_internal_forces(Model& m, const NodalSink& forces, double dt, doubl
     const CellRange whole{0, b.num_cells()};
     // One call per run of cells: the sums carry on, and a later run's limit replaces the block's only if lower.
     for (const CellRange& cells : cells_of(b, subset, whole)) {
-      if (m.dim == 2)
+      if (b.geometry.points == 1)  // reduced integration: in chunks (internal_force_reduced.cpp)
+        compute_reduced_block_forces(m, forces, bi, b, cells, dt, b1, s);
+      else if (m.dim == 2)
         update_block<M, 2>(m, forces, bi, b, mp, cells, dt, b1, s);
       else
         update_block<M, 3>(m, forces, bi, b, mp, cells, dt, b1, s);
