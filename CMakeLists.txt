@@ -14,6 +14,10 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 
 option(MENISCUS_BUILD_TESTS "Build the ctest suite" ON)
 option(MENISCUS_BUILD_BENCHMARKS "Build Google Benchmark micro-benchmarks" ON)
+# The portable default targets the x86-64 baseline (SSE2: 2 lanes, no FMA), so a binary runs anywhere and gives
+# the bits of the fingerprint gold files. ON (the `native` preset) compiles for the building machine's CPU: AVX2
+# gives 4 lanes and FMA contracts a·b + c, which moves results at round-off (docs/performance.md gives the figures).
+option(MENISCUS_NATIVE "Compile for this machine's instruction set (-march=native)" OFF)
 
 find_package(MPI REQUIRED COMPONENTS C CXX)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -29,6 +33,10 @@ find_package(tomlplusplus REQUIRED)
 find_package(CLI11 QUIET)
 find_package(fmt REQUIRED)
 find_package(SuiteSparse REQUIRED)  # CHOLMOD and UMFPACK: the implicit direct solvers (docs/implicit.md)
+
+if(MENISCUS_NATIVE)
+  add_compile_options(-march=native)
+endif()
 
 # Warnings as errors on our own code only (imported targets are SYSTEM includes).
 add_library(meniscus_warnings INTERFACE)
