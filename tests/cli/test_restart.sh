@@ -72,6 +72,22 @@ expect_rc 0 $? "run B3 (continue over steps written after the checkpoint)"
 [[ $(times_of B3) == "0 0.1 0.2 0.3 0.4" ]] || fail "B3/results.h5 output times: '$(times_of B3)'"
 "$H5_STEPS" same-at A/results.h5 B3/results.h5 0.3 || fail "the t = 0.3 s outputs of A and B3 differ"
 
+# The same for the implicit method: its step controller and Newton counters travel in the checkpoint, so the
+# restarted run takes the uninterrupted run's steps with the same bits.
+ideck=$SRC/cases/weiner_boley_2d_implicit.toml
+"$MENISCUS" run "$ideck" -q "${set_args[@]}" -o IA >IA.out 2>IA.err
+expect_rc 0 $? "implicit run IA (to 0.4 s)"
+"$MENISCUS" run "$ideck" -q "${set_args[@]}" --stop-time 0.2 -o IB >IB.out 2>IB.err
+expect_rc 0 $? "implicit run IB (--stop-time 0.2)"
+"$MENISCUS" run "$ideck" -q "${set_args[@]}" --restart IB -o IC >IC.out 2>IC.err
+expect_rc 0 $? "implicit run IC (--restart IB)"
+"$H5_STEPS" same-last IA/results.h5 IC/results.h5 || fail "the final steps of implicit IA and IC differ"
+"$H5_STEPS" same-at IA/results.h5 IC/results.h5 0.3 || fail "the t = 0.3 s outputs of implicit IA and IC differ"
+for key in steps newton_iterations heat_iterations cutbacks end_time; do
+  a=$(json_value IA/summary.json "$key") c=$(json_value IC/summary.json "$key")
+  [[ -n $a && $a == "$c" ]] || fail "implicit summary.json $key: IA '$a', IC '$c'"
+done
+
 # --stop-time off the output times: the run stops at the first step boundary past it and ends its results with
 # that state, the one its checkpoint holds.
 "$MENISCUS" run "$deck" -q "${set_args[@]}" --stop-time 0.25 -o E >E.out 2>E.err
