@@ -224,7 +224,7 @@ void cell_forces_lanes(const BlockView<M, D>& b, Chunk<M, D>& ch) {
     const Lanes w = at(b.point_weight);  // = V (one point)
     const Lanes lam = K_t - 2.0 * G_t / 3.0;
     const Lanes mu = G_t;
-    // Elastic strain energy (2G p² + K s:s)/(4KG), as in cell_forces (ddot and deviator written out).
+    // Elastic strain energy (2G p² + K s:s)/(4KG), as in the per-cell loop (ddot and deviator written out).
     const Lanes pr = (sig[0] + sig[1] + sig[2]) / 3.0;
     const Lanes d0 = sig[0] - pr, d1 = sig[1] - pr, d2 = sig[2] - pr;
     const Lanes dd = d0 * d0 + d1 * d1 + d2 * d2 + 2.0 * (sig[3] * sig[3] + sig[4] * sig[4] + sig[5] * sig[5]);
