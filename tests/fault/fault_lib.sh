@@ -72,7 +72,7 @@ fault_check_killed() {
       >"$dir.R.out" 2>&1
     local rc=$?
     # The checkpoint of the finished run is refused (exit 2): nothing is left to run from it.
-    if [[ $rc == 2 ]] && grep -q "is not after the checkpoint time $(json_value REF/summary.json end_time) s" "$dir.R.out"; then
+    if [[ $rc == 2 ]] && grep -q "is not after the checkpoint time .*: nothing to run" "$dir.R.out"; then
       ckpt="the end (nothing left to run)"
     elif [[ $rc != 0 ]]; then
       fail "$what: restart from $dir/checkpoint.bin failed: $(tail -3 "$dir.R.out")"
