@@ -14,6 +14,7 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 
 option(MENISCUS_BUILD_TESTS "Build the ctest suite" ON)
 option(MENISCUS_BUILD_BENCHMARKS "Build Google Benchmark micro-benchmarks" ON)
+option(MENISCUS_FUZZ "Build the fuzz harnesses as libFuzzer binaries (clang; the fuzz preset)" OFF)
 # The portable default targets the x86-64 baseline (SSE2: 2 lanes, no FMA), so a binary runs anywhere and gives
 # the bits of the fingerprint gold files. ON (the `native` preset) compiles for the building machine's CPU: AVX2
 # gives 4 lanes and FMA contracts a·b + c, which moves results at round-off (docs/performance.md gives the figures).
@@ -50,7 +51,10 @@ add_subdirectory(apps)
 if(MENISCUS_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
-  add_subdirectory(tests)
+  add_subdirectory(tests)  # tests/fuzz among them
+elseif(MENISCUS_FUZZ)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
 endif()
 if(MENISCUS_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

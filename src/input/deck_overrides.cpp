@@ -39,12 +39,19 @@ std::vector<PathStep> split_path(const TomlReader& r, const std::string& arg, st
     if (const auto open = part.find('['); open != std::string_view::npos) {
       if (!part.ends_with(']')) bad(r, arg, fmt::format("malformed index in '{}'", part));
       const std::string_view digits = part.substr(open + 1, part.size() - open - 2);
-      if (digits.empty() || !std::all_of(digits.begin(), digits.end(), [](char c) { return std::isdigit(c); }))
+      if (digits.empty() || !std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; }))
         bad(r, arg, fmt::format("malformed index in '{}' (expected name[0], name[1], ...)", part));
       s.index = std::stol(std::string(digits));
       part = part.substr(0, open);
     }
     if (part.empty()) bad(r, arg, fmt::format("empty key name in '{}'", key));
+    // A TOML bare key, as every deck key is: anything else (a quoted name, invalid UTF-8) would not survive the
+    // deck's echo (describe_deck writes bare keys).
+    const auto bare = [](char c) {
+      return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
+    };
+    if (!std::all_of(part.begin(), part.end(), bare))
+      bad(r, arg, fmt::format("'{}' is not a key name (letters, digits, '_' and '-')", part));
     s.name = std::string(part);
     steps.push_back(std::move(s));
     i = dot + 1;
@@ -52,9 +59,16 @@ std::vector<PathStep> split_path(const TomlReader& r, const std::string& arg, st
   return steps;
 }
 
+/// `text` as a TOML basic string: quotes and backslashes escaped, control characters as \uXXXX (TOML forbids
+/// them raw in a string).
 std::string toml_string_literal(std::string_view text) {
   std::string s = "\"";
   for (char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u == 0x7f) {
+      s += fmt::format("\\u{:04X}", u);
+      continue;
+    }
     if (c == '"' || c == '\\') s += '\\';
     s += c;
   }
@@ -88,7 +102,11 @@ void apply_override(toml::table& root, const std::string& arg, const TomlReader&
       try {
         parsed = toml::parse(fmt::format("v = {}", text), "--set " + arg);
       } catch (const toml::parse_error&) {
-        parsed = toml::parse(fmt::format("v = {}", toml_string_literal(text)), "--set " + arg);
+        try {  // not a TOML value: the text as a string (an enum, a name)
+          parsed = toml::parse(fmt::format("v = {}", toml_string_literal(text)), "--set " + arg);
+        } catch (const toml::parse_error& e) {  // not even that, e.g. invalid UTF-8
+          bad(r, arg, fmt::format("{}: the value is neither TOML nor text ({})", path, e.description()));
+        }
       }
       cur->insert_or_assign(s.name, std::move(*parsed.get("v")));
       return;

@@ -12,6 +12,8 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <iterator>
+#include <limits>
 #include <optional>
 
 #include "meniscus/core/error.hpp"
@@ -287,7 +289,10 @@ MechanicalBc read_mechanical_bc(const TomlReader& r, const Section& s) {
     bc.normal_where = r.ref(r.node(s, "normal"), s.child("normal"));
     const double len = std::sqrt(bc.normal[0] * bc.normal[0] + bc.normal[1] * bc.normal[1] + bc.normal[2] * bc.normal[2]);
     if (!(len > 0.0) || !std::isfinite(len)) r.fail(r.node(s, "normal"), s.child("normal"), "must be a non-zero vector");
-    for (double& c : bc.normal) c /= len;
+    // Normalised once: a normal that is already unit to rounding (the deck echo's) is kept as it is, so that the
+    // echo parses to the same bits (dividing again by a length one ulp off 1 would move them).
+    if (std::abs(len - 1.0) > 4.0 * std::numeric_limits<double>::epsilon())
+      for (double& c : bc.normal) c /= len;
     return bc;
   }
   for (const char* k : {"casting_speed", "liquid_density", "meniscus_depth", "gravity"})
@@ -417,12 +422,18 @@ OutputConfig read_output(const TomlReader& r, const Section& root, double end_ti
 }  // namespace
 
 Deck parse_deck(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
-  const TomlReader r(file.string());
-  if (!std::filesystem::is_regular_file(file) || !std::ifstream(file))
+  std::ifstream in(file, std::ios::binary);
+  if (!std::filesystem::is_regular_file(file) || !in)
     throw InputError(fmt::format("{}: cannot read the deck file", file.string()));
+  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  return parse_deck_text(text, file, overrides);
+}
+
+Deck parse_deck_text(std::string_view text, const std::filesystem::path& file, const std::vector<std::string>& overrides) {
+  const TomlReader r(file.string());
   toml::table root;
   try {
-    root = toml::parse_file(file.string());
+    root = toml::parse(text, file.string());
   } catch (const toml::parse_error& e) {
     throw InputError(fmt::format("{}:{}:{}: TOML syntax error: {}", file.string(), e.source().begin.line,
                                  e.source().begin.column, e.description()));

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "meniscus/input/parse_deck.hpp"
+#include "meniscus/mesh/mesh_fingerprint.hpp"
 
 namespace meniscus {
 namespace {
@@ -71,19 +72,7 @@ CheckpointIdentity CheckpointIdentity::parse(const std::string& text) {
   return id;
 }
 
-std::uint64_t mesh_hash(const Mesh& mesh) {
-  std::uint64_t h = 1469598103934665603ull;  // FNV-1a 64
-  auto add = [&](const void* p, std::size_t n) {
-    const auto* b = static_cast<const unsigned char*>(p);
-    for (std::size_t i = 0; i < n; ++i) h = (h ^ b[i]) * 1099511628211ull;
-  };
-  add(mesh.coordinates.data(), mesh.coordinates.size() * sizeof(double));
-  for (const CellBlock& b : mesh.blocks) {
-    add(b.name.data(), b.name.size());
-    add(b.cells_to_nodes.data(), b.cells_to_nodes.size() * sizeof(std::int32_t));
-  }
-  return h;
-}
+std::uint64_t mesh_hash(const Mesh& mesh) { return mesh_fingerprint(mesh); }
 
 CheckpointIdentity checkpoint_identity(const Deck& deck, const Mesh& mesh, const std::string& run_id) {
   CheckpointIdentity id;

@@ -14,6 +14,7 @@
 #include <fmt/format.h>
 
 #include "meniscus/core/error.hpp"
+#include "meniscus/io/durable_file.hpp"
 #include "meniscus/io/line_probe.hpp"
 #include "meniscus/io/results_writer.hpp"
 #include "meniscus/solver/implicit_stepper.hpp"
@@ -168,13 +169,13 @@ RunSummary Simulation::run(const RunOptions& opt) {
       // The fronts need the whole temperature on rank 0: the probes' copy, or a gather (collective) of its own.
       std::vector<double> whole_t;
       if (!deck_.output.wants("temperature")) whole_t = gather_node_field(comm_, dist_, mesh_, model_.T, 1);
-      if (root) {
+      write_on_root(comm_, [&] {  // rank 0 writes; all learn whether it could (no rank left waiting for one that gave up)
         probes->write(opt.output_dir, output_index, time_, fields.probe_nodes, fields.probe_cells);
         FieldView t{"temperature", 1, whole_t};
         for (const FieldView& f : fields.probe_nodes)
           if (f.name == "temperature") t = f;
         fronts->write(opt.output_dir, time_, t);
-      }
+      });
     }
     last_output_time = time_;
     ++output_index;
@@ -285,9 +286,13 @@ RunSummary Simulation::run(const RunOptions& opt) {
           last_progress = now;
           last_progress_steps = steps_;
           const double se = energy_.strain + energy_.plastic_work;
-          std::printf("  t %-10.5g s (%5.1f%%)  step %-9ld dt %.3e s [%s]  KE/SE %.2e  added mass %.3g  ETA %.0f s\n",
+          // Heat audit: stored enthalpy change against the heat that entered, relative to the larger.
+          const double heat = std::max(std::abs(energy_.boundary_heat), std::abs(energy_.stored_enthalpy_change));
+          const double heat_error = heat > 0 ? (energy_.stored_enthalpy_change - energy_.boundary_heat) / heat : 0.0;
+          std::printf("  t %-10.5g s (%5.1f%%)  step %-9ld dt %.3e s [%s]  KE/SE %.2e  added mass %.3g  heat balance "
+                      "%.1e  ETA %.0f s\n",
                       time_, 100.0 * time_ / end, steps_, dt_prev_, to_string(control_),
-                      se > 0 ? energy_.kinetic / se : 0.0, energy_.added_mass_ratio, eta);
+                      se > 0 ? energy_.kinetic / se : 0.0, energy_.added_mass_ratio, heat_error, eta);
           std::fflush(stdout);
         }
       }
@@ -305,7 +310,7 @@ RunSummary Simulation::run(const RunOptions& opt) {
       snapshot.swap_with(model_);
       sum.status = std::string("failed: ") + e.what();
       if (root) {
-        std::ofstream(opt.output_dir / "summary.json") << sum.to_json();
+        write_file_atomically(opt.output_dir / "summary.json", sum.to_json());
         std::fprintf(stderr, "meniscus: wrote the last good state (t = %.9g s) to %s\n", snapshot_time,
                      (opt.output_dir / "results.h5").c_str());
       }
@@ -321,7 +326,7 @@ RunSummary Simulation::run(const RunOptions& opt) {
     write_checkpoint(opt.output_dir / "checkpoint.bin");
   if (writer) writer->close();
 
-  if (root && !opt.output_dir.empty()) std::ofstream(opt.output_dir / "summary.json") << sum.to_json();
+  if (root && !opt.output_dir.empty()) write_file_atomically(opt.output_dir / "summary.json", sum.to_json());
   return sum;
 }
 

@@ -13,6 +13,7 @@
 
 #include "meniscus/core/error.hpp"
 #include "meniscus/input/parse_deck.hpp"
+#include "meniscus/io/durable_file.hpp"
 
 namespace meniscus {
 
@@ -35,11 +36,12 @@ std::string summary_run_id(const std::filesystem::path& dir) {
 }
 
 void write_resolved_deck(const Deck& deck, const std::filesystem::path& dir) {
-  std::ofstream(dir / "deck.resolved.toml") << describe_deck(deck, dir);
+  write_file_atomically(dir / "deck.resolved.toml", describe_deck(deck, dir));
 }
 
 void write_running_summary(const std::filesystem::path& dir, const std::string& run_id) {
-  std::ofstream(dir / "summary.json") << fmt::format("{{\n  \"status\": \"running\",\n  \"run_id\": \"{}\"\n}}\n", run_id);
+  write_file_atomically(dir / "summary.json",
+                        fmt::format("{{\n  \"status\": \"running\",\n  \"run_id\": \"{}\"\n}}\n", run_id));
 }
 
 void check_restart(const std::filesystem::path& dir, const std::string& checkpoint_run, double checkpoint_time,
@@ -94,7 +96,7 @@ void trim_probe_files(const std::filesystem::path& dir, int first_index, double 
       if (times_csv ? index < first_index : t <= time * (1.0 + 1e-12)) kept += line + "\n";
     }
     in.close();
-    std::ofstream(f) << header << "\n" << kept;
+    write_file_atomically(f, header + "\n" + kept);
   }
 }
 

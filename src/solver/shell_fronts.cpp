@@ -5,7 +5,10 @@
 #include <fmt/format.h>
 
 #include <fstream>
+#include <iterator>
 #include <stdexcept>
+
+#include "meniscus/io/durable_file.hpp"
 
 namespace meniscus {
 
@@ -76,11 +79,14 @@ void ShellFronts::write(const std::filesystem::path& dir, double time, const Fie
   const auto fronts = locate(temperature);
   for (std::size_t p = 0; p < fronts.size(); ++p) {
     const auto file = folder / fmt::format("{}_fronts.csv", probes_->probes()[p].name);
-    const bool fresh = !std::filesystem::exists(file);
-    std::ofstream out(file, std::ios::app);
-    if (fresh) out << "time_s,solidus_m,half_solid_m,liquidus_m\n";
-    out << fmt::format("{:.17g},{:.17g},{:.17g},{:.17g}\n", time, fronts[p][0], fronts[p][1], fronts[p][2]);
-    if (!out) throw std::runtime_error(fmt::format("cannot write {}", file.string()));
+    // Rewritten whole with the new row (temporary file and rename), so that it is complete at any moment.
+    std::string text = "time_s,solidus_m,half_solid_m,liquidus_m\n";
+    if (std::filesystem::exists(file)) {
+      std::ifstream in(file);
+      text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    }
+    text += fmt::format("{:.17g},{:.17g},{:.17g},{:.17g}\n", time, fronts[p][0], fronts[p][1], fronts[p][2]);
+    write_file_atomically(file, text);
   }
 }
 

@@ -66,7 +66,7 @@ grep -q "\"run_id\"" B2/summary.json || fail "B2/summary.json has no run_id"
   fail "the continued run B2 has another run id than B"
 # Steps written after the checkpoint are replaced, not kept: B3 holds A's results (to 0.4 s) but B's checkpoint
 # (0.2 s); its continuation drops 0.3 and 0.4 and writes them again, identical to A's.
-cp -r B B3 && cp A/results.h5 B3/results.h5
+cp -r B B3 && rm -r B3/data && cp -r A/results.h5 A/data B3/  # the index and the step files it links
 "$MENISCUS" run "$deck" -q "${set_args[@]}" --restart B3 -o B3 >B3.out 2>B3.err
 expect_rc 0 $? "run B3 (continue over steps written after the checkpoint)"
 [[ $(times_of B3) == "0 0.1 0.2 0.3 0.4" ]] || fail "B3/results.h5 output times: '$(times_of B3)'"

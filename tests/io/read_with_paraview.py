@@ -16,9 +16,8 @@ from vtk.numpy_interface import dataset_adapter as dsa
 VOIGT = ("xx", "yy", "zz", "yz", "xz", "xy")
 
 
-def expected_fields(group):
+def expected_fields(group, n_cells):
     """name → (values, on cells) for every field of one step, 6-component ones split into their columns."""
-    n_cells = group.file["/mesh/connectivity"].shape[0]
     out = {}
     for name, dataset in group.items():
         values = dataset[:]
@@ -59,7 +58,7 @@ def main(folder):
             got.pop("block_id", None)
             if not np.array_equal(np.array(data.Points), h5["/mesh/coordinates"][:]):
                 problems.append(f"{label} step {k}: points differ from /mesh/coordinates")
-            for name, (values, on_cells) in expected_fields(group).items():
+            for name, (values, on_cells) in expected_fields(group, h5["/mesh/connectivity"].shape[0]).items():
                 if name not in got:
                     problems.append(f"{label} step {k}: {name} not read")
                     continue

@@ -158,17 +158,18 @@ TEST(ResultsWriter, XdmfIsWellFormedAndResolves) {
     EXPECT_NE(xml.find("<Time Value=\"0.75\"/>"), std::string::npos);
     EXPECT_NE(xml.find("Name=\"stress_yz\""), std::string::npos);
     EXPECT_NE(xml.find("AttributeType=\"Vector\""), std::string::npos);
-    // every HDF reference exists with the dimensions the XDMF declares
-    const std::regex item(R"re(<DataItem Dimensions="([0-9 ]+)"[^>]*Format="HDF">results\.h5:([^<]+)</DataItem>)re");
+    // every HDF reference (into data/mesh.h5 or a step's data/NNNNNN.h5) exists with the dimensions the XDMF
+    // declares
+    const std::regex item(R"re(<DataItem Dimensions="([0-9 ]+)"[^>]*Format="HDF">(data/[0-9a-z]+\.h5):([^<]+)</DataItem>)re");
     int items = 0;
     for (auto it = std::sregex_iterator(xml.begin(), xml.end(), item); it != std::sregex_iterator(); ++it, ++items) {
-      const auto data = read_dataset(dir / "results.h5", (*it)[2].str());
+      const auto data = read_dataset(dir / (*it)[2].str(), (*it)[3].str());
       std::string dims;
       for (std::size_t d : data.dims) {
         if (!dims.empty()) dims += ' ';
         dims += std::to_string(d);
       }
-      EXPECT_EQ(dims, (*it)[1].str()) << (*it)[2].str();
+      EXPECT_EQ(dims, (*it)[1].str()) << (*it)[2].str() << ":" << (*it)[3].str();
     }
     // per step: connectivity, coordinates, block_id, temperature, displacement, 6 stress slabs, 2 scalars
     EXPECT_EQ(items, 2 * 13) << geo;
@@ -201,7 +202,7 @@ TEST(ResultsWriter, NoStepsNoIndexAndSixComponentFieldsAlsoAsColumns) {
   }
   const std::string xml = slurp(dir2 / "results.xdmf");
   EXPECT_EQ(xml.find("HyperSlab"), std::string::npos);
-  EXPECT_NE(xml.find("results.h5:/steps/000000/stress_xy"), std::string::npos);
+  EXPECT_NE(xml.find("data/000000.h5:/stress_xy"), std::string::npos);  // the step file itself, not a link
 }
 
 TEST(ResultsWriter, RejectsMisSizedFields) {

@@ -2,8 +2,9 @@
 // What a checkpoint must agree with to be restarted: the mesh and the model part of the deck.
 //
 // A checkpoint stores, before the state, its run's identity: the run id, a 64-bit FNV-1a hash of the mesh
-// (coordinates, blocks and their connectivity) with the node and cell counts, and the model part of the resolved
-// deck (describe_deck: [mesh] but its file path, materials, blocks, initial and boundary conditions, contacts).
+// (mesh_fingerprint.hpp: cell kind, coordinates, blocks, facet and node sets) with the node and cell counts,
+// and the model part of the resolved deck (describe_deck: [mesh] but its file path, materials, blocks, initial
+// and boundary conditions, contacts).
 // A restart may change the time control, the output and the parallel keys (a later end, more outputs, another
 // step schedule); any other difference is refused, and the message names it: the mesh counts and hashes, or
 // the deck keys that differ, with both values of the first.
