@@ -1,8 +1,10 @@
-# Mold contact: rigid mold polylines, penalty contact with Coulomb friction, gap heat transfer (issue 5).
-# It reads and writes the solver's Model arrays (a header-only struct) and calls no solver function, so
-# meniscus_solver can link it without a cycle.
+# Mold contact: rigid mold polylines and depth-dependent mold sections, penalty contact with Coulomb friction,
+# gap heat transfer. It reads and writes the solver's Model arrays (a header-only struct) and calls no solver
+# function, so meniscus_solver can link it without a cycle; meniscus_input uses the pure section functions of
+# mold_profile.cpp to check that a mold starts outside the strand.
 add_library(meniscus_contact STATIC
   gap_conductance.cpp
+  mold_profile.cpp
   mold_surface.cpp
   mold_contact.cpp)
 target_include_directories(meniscus_contact PUBLIC ${PROJECT_SOURCE_DIR}/include)

@@ -5,16 +5,9 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "polyline.hpp"
+
 namespace meniscus {
-namespace {
-
-struct Projection {
-  double distance2 = 1e300;
-  double s = 0.0;  ///< 0..1 along the segment
-  int segment = -1;
-};
-
-}  // namespace
 
 MoldSurface::MoldSurface(std::vector<std::array<double, 2>> vertices, Table1D velocity_x, Table1D velocity_y,
                          double taper, double casting_speed, std::array<double, 2> taper_center,
@@ -66,42 +59,15 @@ void MoldSurface::restore(double t, std::array<double, 2> translation) {
 MoldPoint MoldSurface::closest(double x, double y) const { return closest(x, y, 0.0, 0.0); }
 
 MoldPoint MoldSurface::closest(double X, double Y, double ux, double uy) const {
-  const double x = X + ux, y = Y + uy;
-  Projection best;
-  for (std::size_t i = 0; i + 1 < current_.size(); ++i) {
-    const auto& a = current_[i];
-    const auto& b = current_[i + 1];
-    const double ex = b[0] - a[0], ey = b[1] - a[1];
-    const double len2 = ex * ex + ey * ey;
-    double s = len2 > 0.0 ? ((x - a[0]) * ex + (y - a[1]) * ey) / len2 : 0.0;
-    s = std::clamp(s, 0.0, 1.0);
-    const double px = a[0] + s * ex - x, py = a[1] + s * ey - y;
-    const double d2 = px * px + py * py;
-    if (d2 < best.distance2) best = {d2, s, static_cast<int>(i)};
-  }
-  const auto& a = current_[best.segment];
-  const auto& b = current_[best.segment + 1];
-  const double ex = b[0] - a[0], ey = b[1] - a[1];
-  const double len = std::hypot(ex, ey);
-  // Segment normal (left of the walking direction, flipped to the strand side).
-  double nx = -sign_ * ey / len, ny = sign_ * ex / len;
-  const double cx = a[0] + best.s * ex, cy = a[1] + best.s * ey;
-  // g = (x − a)·n (e ⟂ n), with the reference part and the displacement part kept apart: X + u rounds to the ulp
-  // of X (7e-18 m at 60 mm), which a 1e11 N/m² penalty turns into forces far above the round-off of u itself.
-  double gap = (nx * (X - a[0]) + ny * (Y - a[1])) + (nx * ux + ny * uy);
-  const bool at_vertex = (best.s <= 0.0 && best.segment > 0) ||
-                         (best.s >= 1.0 && best.segment + 2 < static_cast<int>(current_.size()));
-  const double dist = std::sqrt(best.distance2);
-  if (at_vertex && dist > 1e-14) {
-    // Closest to an interior vertex: outside a convex corner the normal turns with the position.
-    if (gap > 0.0) {
-      nx = (x - cx) / dist, ny = (y - cy) / dist;
-      gap = dist;
-    }
-  }
+  const auto vertex = [this](int i) { return current_[static_cast<std::size_t>(i)]; };
+  const contact_detail::PolylineFoot foot = contact_detail::closest_on_polyline(
+      static_cast<int>(current_.size()), vertex, sign_, X, Y, ux, uy);
+  const auto& a = current_[foot.segment];
+  const auto& b = current_[foot.segment + 1];
+  const double cx = a[0] + foot.s * (b[0] - a[0]), cy = a[1] + foot.s * (b[1] - a[1]);
   MoldPoint p;
-  p.gap = gap;
-  p.normal = {nx, ny};
+  p.gap = foot.gap;
+  p.normal = foot.normal;
   // Velocity of the material point of the mold at (cx, cy): taper shrink rate plus translation.
   const double shrink = 1.0 - rate_ * time_;
   const double k = shrink != 0.0 ? -rate_ / shrink : 0.0;

@@ -15,15 +15,10 @@
 #include <array>
 #include <vector>
 
+#include "meniscus/contact/mold_profile.hpp"
 #include "meniscus/core/table.hpp"
 
 namespace meniscus {
-
-struct MoldPoint {
-  double gap = 0.0;                  ///< m, > 0 open, < 0 penetrating
-  std::array<double, 2> normal{};    ///< unit, towards the strand
-  std::array<double, 2> velocity{};  ///< mold velocity at the closest point, m/s
-};
 
 class MoldSurface {
  public:
