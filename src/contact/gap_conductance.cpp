@@ -24,9 +24,16 @@ double radiation_coefficient(double ts, double tm, double es, double em) {
 }
 
 double GapConductance::operator()(double gap, double ts, double tm) const {
+  const double hr = radiation_coefficient(ts, tm, strand_emissivity, mold_emissivity);
+  if (contact_conductance > 0.0) {
+    if (gap <= critical_gap) return contact_conductance;
+    const double hc = contact_conductance - hr;  // the conduction part of the contact value
+    if (!(hc > 0.0)) return hr;
+    return 1.0 / ((gap - critical_gap) / gas_conductivity(0.5 * (ts + tm)) + 1.0 / hc) + hr;
+  }
   const double d = std::max(gap, critical_gap);
   const double k = gas_conductivity(0.5 * (ts + tm));
-  return 1.0 / (d / k + contact_resistance) + radiation_coefficient(ts, tm, strand_emissivity, mold_emissivity);
+  return 1.0 / (d / k + contact_resistance) + hr;
 }
 
 }  // namespace meniscus

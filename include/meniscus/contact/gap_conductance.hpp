@@ -8,6 +8,14 @@
 // k_gas is evaluated at the mean of the strand-surface and mold temperatures. Truncating at d_0 keeps the
 // coefficient constant for gaps below the contact tolerance, so penalty chatter does not modulate the heat flow.
 // Default gas: air at 1 atm (Incropera Table A.4), 300–1500 K.
+//
+// Two ways to fix the contact value. Without `h0` (0) it is eq. 28 at d_0 with the given R_c. With an explicit
+// h0 the touching interface conducts h0, and a wider gap adds its extra gas layer in series, radiation in
+// parallel:
+//   h_g = 1 / ((d − d_0)/k_gas + 1/(h_0 − h_rad)) + h_rad     d > d_0
+// which is eq. 28 with R_c = 1/(h_0 − h_rad) − d_0/k_gas: continuous at d_0, falling to h_rad as the gap opens.
+// (Air alone gives h_0 ≈ 0.065/1e-4 + h_rad ≈ 800 W/m² K; mold flux, oscillation marks and the real contact
+// make the measured values 1000–3000 W/m² K.) Where h_0 ≤ h_rad the gap conducts by radiation alone.
 #pragma once
 
 #include "meniscus/core/table.hpp"
@@ -17,7 +25,8 @@ namespace meniscus {
 struct GapConductance {
   double critical_gap = 1.0e-4;     ///< d_0, m
   Table1D gas_conductivity;         ///< W/(m K) vs °C
-  double contact_resistance = 0.0;  ///< R_c, m² K/W
+  double contact_resistance = 0.0;  ///< R_c, m² K/W (not used with an explicit h0)
+  double contact_conductance = 0.0; ///< h_0, W/(m² K); 0: eq. 28 at d_0 with R_c
   double strand_emissivity = 0.8;
   double mold_emissivity = 0.5;
 
