@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstring>
 #include <string>
+#include <type_traits>
+#include <variant>
 
 #include "meniscus/core/error.hpp"
 
@@ -39,11 +41,13 @@ MoldContact::MoldContact(const ContactConfig& c, const Mesh& mesh, const Model& 
       dim_(mesh.dim()), sum_(std::move(sum)) {
   const FacetSet* fs = mesh.find_facet_set(c.group);
   if (!fs) throw InputError(c.where.str() + ": no facet set '" + c.group + "' in the mesh for the contact");
-  if (c.mold.size() < 2)
+  const bool polyline = std::holds_alternative<std::monostate>(c.profile);
+  if (polyline && c.mold.size() < 2)
     throw InputError(c.where.str() + ": the mold polyline needs at least two points (contact.mold)");
   conductance_.critical_gap = c.critical_gap;
   conductance_.gas_conductivity = c.gas_conductivity.empty() ? air_conductivity_table() : c.gas_conductivity;
   conductance_.contact_resistance = c.contact_resistance;
+  conductance_.contact_conductance = c.contact_conductance;
   conductance_.strand_emissivity = c.strand_emissivity;
   conductance_.mold_emissivity = c.mold_emissivity;
 
@@ -51,10 +55,18 @@ MoldContact::MoldContact(const ContactConfig& c, const Mesh& mesh, const Model& 
   std::array<double, 2> centroid{};
   for (int i = 0; i < model.num_nodes; ++i)
     for (int d = 0; d < 2; ++d) centroid[d] += model.x[static_cast<std::size_t>(i) * 3 + d] / model.num_nodes;
-  std::vector<std::array<double, 2>> vertices;
-  for (const auto& p : c.mold) vertices.push_back({p[0], p[1]});
-  mold_ = MoldSurface(std::move(vertices), c.velocity_x, c.velocity_y, c.taper, c.casting_speed,
-                      {c.taper_center[0], c.taper_center[1]}, centroid);
+  if (polyline) {
+    std::vector<std::array<double, 2>> vertices;
+    for (const auto& p : c.mold) vertices.push_back({p[0], p[1]});
+    mold_ = MoldSurface(std::move(vertices), c.velocity_x, c.velocity_y, c.taper, c.casting_speed,
+                        {c.taper_center[0], c.taper_center[1]}, centroid);
+  } else {
+    profile_ = c.profile;
+    speed_ = c.casting_speed;
+    meniscus_level_ = c.meniscus_level;
+    local_time_ = c.local_time;
+    if (const auto* p = std::get_if<ProfileMold>(&profile_)) side_ = profile_side(*p, centroid);
+  }
 
   const int nf = nodes_per_facet(mesh.kind), npe = model.nodes_per_cell();
   corner_scratch_.assign(static_cast<std::size_t>(model.num_cells) * npe, 0.0);
@@ -85,13 +97,18 @@ MoldContact::MoldContact(const ContactConfig& c, const Mesh& mesh, const Model& 
   gap_.assign(n, 1e300);
   pressure_.assign(n, 0.0);
   friction_force_.assign(n * 3, 0.0);
+  normal_.assign(n * 2, 0.0);
+  entry_time_.assign(n, 0.0);
+  for (std::size_t i = 0; i < n; ++i)
+    entry_time_[i] = c.local_time.entry_time(model.x[static_cast<std::size_t>(nodes_[i]) * 3 + 2]);
   mold_.set_time(0.0);
   update_stiffness(model);
   // Initial gaps, so that add_heat before the first add_forces sees the real interface.
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::size_t k = static_cast<std::size_t>(nodes_[i]) * 3;
-    gap_[i] = mold_.closest(model.x[k], model.x[k + 1], model.u[k], model.u[k + 1]).gap;
-  }
+  std::vector<double> f0(model.f.size(), 0.0);
+  add_forces(model, 0.0, 0.0, f0);
+  sums_ = ContactSums{};
+  std::fill(pressure_.begin(), pressure_.end(), 0.0);
+  std::fill(friction_force_.begin(), friction_force_.end(), 0.0);
 }
 
 void MoldContact::sum_corners(const Model& m, std::vector<double>& nodal) {
@@ -186,14 +203,26 @@ double MoldContact::stable_step(const Model& m) const {
 
 void MoldContact::add_forces(const Model& m, double t, double dt, std::vector<double>& f) {
   if (t > mold_.time()) mold_.advance(mold_.time(), t - mold_.time());
+  with_closest([&](const auto& closest) { add_forces_with(m, t, dt, f, closest); });
+}
+
+MoldPoint MoldContact::mold_at(double X, double Y, double ux, double uy, double z, double t) const {
+  const double depth = meniscus_level_ + speed_ * std::max(0.0, t - local_time_.entry_time(z));
+  return with_closest([&](const auto& closest) { return closest(X, Y, ux, uy, depth); });
+}
+
+template <class Closest>
+void MoldContact::add_forces_with(const Model& m, double t, double dt, std::vector<double>& f,
+                                  const Closest& closest) {
   ContactSums s;
   s.friction_work = sums_.friction_work;
   for (std::size_t i = 0; i < nodes_.size(); ++i) {
     const std::size_t k = static_cast<std::size_t>(nodes_[i]) * 3;
-    const MoldPoint p = mold_.closest(m.x[k], m.x[k + 1], m.u[k], m.u[k + 1]);
+    const MoldPoint p = closest(m.x[k], m.x[k + 1], m.u[k], m.u[k + 1], depth(i, t));
     gap_[i] = p.gap;
+    normal_[i * 2] = p.normal[0], normal_[i * 2 + 1] = p.normal[1];
     double* ft = &friction_force_[i * 3];
-    if (p.gap >= 0.0) {
+    if (p.gap >= 0.0 || !active(i, t)) {  // open, or still above the meniscus
       pressure_[i] = 0.0;
       ft[0] = ft[1] = ft[2] = 0.0;
       continue;
@@ -232,16 +261,39 @@ void MoldContact::add_forces(const Model& m, double t, double dt, std::vector<do
 }
 
 double MoldContact::add_heat(const Model& m, double t, std::vector<double>& heat) const {
-  const double tm = mold_temperature_(t);
+  const double tm0 = mold_temperature_(t);
   double total = 0.0;
   for (std::size_t i = 0; i < nodes_.size(); ++i) {
+    if (!active(i, t)) continue;  // above the meniscus: no mold heat flow
     const int node = nodes_[i];
     const double ts = m.T[node];
+    const double tm = entry_time_[i] == 0.0 ? tm0 : mold_temperature_(t - entry_time_[i]);
     const double q = conductance_(gap_[i], ts, tm) * (tm - ts) * area_[i];
     heat[node] += q;
     total += q;
   }
   return total;
+}
+
+std::vector<double> MoldContact::heat_transfer_coefficients(const Model& m, double t) const {
+  std::vector<double> h(nodes_.size(), 0.0);
+  for (std::size_t i = 0; i < nodes_.size(); ++i)
+    if (active(i, t)) h[i] = conductance_(gap_[i], m.T[nodes_[i]], mold_temperature_(t - entry_time_[i]));
+  return h;
+}
+
+void mold_reference_velocity(const std::vector<MoldContact>& contacts, const Model& m, double t,
+                             std::vector<double>& v) {
+  v.assign(static_cast<std::size_t>(m.num_nodes) * 3, 0.0);
+  if (contacts.empty()) return;
+  for (int i = 0; i < m.num_nodes; ++i) {
+    const std::size_t k = static_cast<std::size_t>(i) * 3;
+    double nearest = 1e300;
+    for (const MoldContact& c : contacts) {
+      const MoldPoint p = c.mold_at(m.x[k], m.x[k + 1], m.u[k], m.u[k + 1], m.x[k + 2], t);
+      if (std::abs(p.gap) < nearest) nearest = std::abs(p.gap), v[k] = p.velocity[0], v[k + 1] = p.velocity[1];
+    }
+  }
 }
 
 std::vector<MoldContact> make_mold_contacts(const Deck& deck, const Mesh& mesh, const Model& model,

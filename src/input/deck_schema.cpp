@@ -155,26 +155,87 @@ constexpr KeyDescriptor schema[] = {
    "ferrostatic: depth of the slice below the meniscus at t = 0."},
   {"mechanical_bc[].gravity", K::real, N::optional, "9.81", "m/s²", positive, "",
    "ferrostatic: gravitational acceleration g."},
+  {"mechanical_bc[].leading_edge", K::real, N::optional, "", "m", any, "",
+   "ferrostatic on a 3D piece with local time (paper eq. 29): the z of its leading edge, the section at the "
+   "meniscus at t = 0 (z grows down the mold). A node at z is loaded with p at its local time t − t_in, "
+   "t_in = (leading_edge − z)/casting_speed, and not at all before t_in."},
 
   // ------------------------------------------------------------------ mold contact
   {"contact", K::section_array, N::optional, "", "", any, "",
-   "`[[contact]]`: a rigid mold wall (2D polyline; in 3D a profile extruded along z) against a strand surface: "
-   "one-sided penalty contact, Coulomb friction and the gap heat transfer of paper eq. 28."},
+   "`[[contact]]`: a rigid mold against a strand surface: one-sided penalty contact, Coulomb friction and the gap "
+   "heat transfer of paper eq. 28. The mold is one of: a polyline `mold` moved by `taper` and translation tables; "
+   "a `[contact.funnel]`, a `[contact.rectangle]`, or `[[contact.profile]]` sections at a few depths, all of which "
+   "change with the depth Z below the mold top (Z = meniscus_level + casting_speed · t, per node with "
+   "`leading_edge`). In 3D the section is extruded along z. Every form is checked against the mesh: a mold that "
+   "starts inside the strand is refused. See docs/funnel.md."},
   {"contact[].group", K::string, N::required, "", "", any, "",
    "Facet set of the strand surface that may touch the mold."},
-  {"contact[].mold", K::point_list, N::required, "", "m", any, "",
-   "Mold polyline at t = 0, `[[x, y], ...]`; the strand lies on the side of the mesh centroid."},
+  {"contact[].mold", K::point_list, N::conditional, "", "m", any, "",
+   "Mold polyline at t = 0, `[[x, y], ...]`; the strand lies on the side of the mesh centroid. Required unless "
+   "a funnel, rectangle or profile is given."},
   {"contact[].velocity_x", K::time_table, N::optional, "0.0", "m/s", any, "",
-   "Rigid translation velocity of the mold, x component, vs time (the mold moves by velocity, not displacement)."},
+   "Polyline only: rigid translation velocity of the mold, x component, vs time (the mold moves by velocity, not "
+   "displacement)."},
   {"contact[].velocity_y", K::time_table, N::optional, "0.0", "m/s", any, "",
-   "Rigid translation velocity of the mold, y component, vs time."},
+   "Polyline only: rigid translation velocity of the mold, y component, vs time."},
   {"contact[].taper", K::real, N::optional, "0.0", "1/m", non_negative, "",
-   "Linear taper: fraction of the mold width lost per metre below the meniscus; the mold shrinks towards "
-   "`taper_center` as 1 − taper · casting_speed · t."},
-  {"contact[].casting_speed", K::real, N::optional, "0.0", "m/s", non_negative, "",
-   "Casting speed V_c that turns the taper into a rate."},
+   "Polyline only: linear taper, the fraction of the mold width lost per metre below the meniscus; the mold "
+   "shrinks towards `taper_center` as 1 − taper · casting_speed · t."},
+  {"contact[].casting_speed", K::real, N::conditional, "0.0", "m/s", non_negative, "",
+   "Casting speed V_c: turns a polyline's taper into a rate, and moves the slice down a depth-dependent mold "
+   "(required, > 0, with funnel, rectangle or profile)."},
   {"contact[].taper_center", K::point, N::optional, "[0.0, 0.0]", "m", any, "",
-   "Centre of the taper shrink (the strand axis)."},
+   "Polyline only: centre of the taper shrink (the strand axis)."},
+  {"contact[].meniscus_level", K::real, N::optional, "0.0", "m", non_negative, "",
+   "Z_m: depth of the meniscus below the mold top. The slice (the leading edge of a 3D piece) is there at t = 0 "
+   "and a depth-dependent section is evaluated at Z = Z_m + casting_speed · t."},
+  {"contact[].leading_edge", K::real, N::optional, "", "m", any, "",
+   "3D local time (paper eq. 29): the z of the piece's leading edge, the section at the meniscus at t = 0 (z "
+   "grows down the mold). A node at z enters at t_in = (leading_edge − z)/casting_speed, is at depth "
+   "Z_m + casting_speed (t − t_in) after that, and has no contact and no mold heat flow before. Depth-dependent "
+   "sections only."},
+  {"contact[].funnel", K::section, N::optional, "", "", any, "",
+   "A funnel mold, quarter section x ≥ 0, y ≥ 0 (x = 0 and y = 0 mirror planes): wide face "
+   "y = d_NF + C(Z) f(x) with the crown C(Z) = crown · max(0, 1 − Z/funnel_length); f = 1 on [0, inner_flat], "
+   "two tangent circular arcs (circles at the meniscus) meeting at `inflection`, 0 from `outer_flat` to the narrow "
+   "face x = half_width (1 − taper · Z), which meets the wide face in a sharp corner. Each wide-face point moves "
+   "with v_y = −casting_speed · crown · f(x)/funnel_length (paper eqs. 30–31). Values of docs/funnel.md's case."},
+  {"contact[].funnel.half_width", K::real, N::required, "", "m", positive, "",
+   "w: half the slab width at the mold top (the narrow-face position x at Z = 0)."},
+  {"contact[].funnel.narrow_face_thickness", K::real, N::required, "", "m", positive, "",
+   "d_NF: half the strand thickness at the narrow face (and along the outer flats)."},
+  {"contact[].funnel.crown", K::real, N::required, "", "m", non_negative, "",
+   "C0 = d_CLT − d_NF: the funnel depth per wide face at the mold top (0: a flat, parallel mold)."},
+  {"contact[].funnel.funnel_length", K::real, N::required, "", "m", positive, "",
+   "L_f: depth below the mold top where the crown has gone."},
+  {"contact[].funnel.inner_flat", K::real, N::required, "", "m", non_negative, "",
+   "x1: end of the flat centre region (from the centreline)."},
+  {"contact[].funnel.inflection", K::real, N::required, "", "m", positive, "",
+   "x2: where the concave arc meets the convex one (inner_flat < inflection < outer_flat)."},
+  {"contact[].funnel.outer_flat", K::real, N::required, "", "m", positive, "",
+   "x3: start of the flat region next to the narrow face (outer_flat < half_width)."},
+  {"contact[].funnel.taper", K::real, N::optional, "0.0", "1/m", non_negative, "",
+   "Narrow-face taper: fraction of the width lost per metre of depth (each narrow face moves with "
+   "−casting_speed · taper · half_width)."},
+  {"contact[].rectangle", K::section, N::optional, "", "", any, "",
+   "A rectangular mold with rounded corners centred on x = y = 0, shrinking with the taper about the axis: "
+   "every wall point P at Z = 0 is at P (1 − taper · Z) at depth Z (the corner radius too)."},
+  {"contact[].rectangle.half_width_x", K::real, N::required, "", "m", positive, "",
+   "Half the section's width along x at the mold top."},
+  {"contact[].rectangle.half_width_y", K::real, N::required, "", "m", positive, "",
+   "Half the section's width along y at the mold top."},
+  {"contact[].rectangle.corner_radius", K::real, N::optional, "0.0", "m", non_negative, "",
+   "Corner radius at the mold top, below both half widths (0: sharp corners)."},
+  {"contact[].rectangle.taper", K::real, N::optional, "0.0", "1/m", non_negative, "",
+   "Fraction of the width lost per metre of depth."},
+  {"contact[].profile", K::section_array, N::optional, "", "", any, "",
+   "`[[contact.profile]]`: the general form, mold polylines at a few depths (strictly increasing, the same vertex "
+   "count in each), interpolated linearly in depth and held beyond the first and last; each vertex moves with "
+   "casting_speed times its slope in depth. The strand lies on the side of the mesh centroid."},
+  {"contact[].profile[].depth", K::real, N::required, "", "m", any, "",
+   "Z of this section below the mold top."},
+  {"contact[].profile[].points", K::point_list, N::required, "", "m", any, "",
+   "The section as a polyline `[[x, y], ...]`."},
   {"contact[].friction", K::real, N::optional, "0.1", "", non_negative, "",
    "Coulomb friction coefficient μ (the paper's 0.1)."},
   {"contact[].penalty_scale", K::real, N::optional, "1.0", "", positive, "",
@@ -187,7 +248,11 @@ constexpr KeyDescriptor schema[] = {
    "Conductivity of the gap gas vs the mean of strand and mold temperatures. Default: air at 1 atm "
    "(Incropera Table A.4)."},
   {"contact[].contact_resistance", K::real, N::optional, "0.0", "m² K/W", non_negative, "",
-   "R_c of eq. 28."},
+   "R_c of eq. 28 (without h0: the contact value is eq. 28 at d0). Exclusive with h0."},
+  {"contact[].h0", K::real, N::optional, "", "W/(m² K)", positive, "",
+   "Conductance of the touching interface, for gaps ≤ critical_gap. A wider gap adds its extra gas layer in "
+   "series and radiation in parallel, h = 1/((d − d0)/k_gas + 1/(h0 − h_rad)) + h_rad: eq. 28 with R_c from "
+   "continuity at d0. Air alone gives about 800 W/(m² K) at d0 = 0.1 mm (docs/funnel.md, docs/billet.md)."},
   {"contact[].strand_emissivity", K::real, N::optional, "0.8", "", Range{0.0, 1.0, true, false}, "",
    "Emissivity of the strand surface (radiation across the gap)."},
   {"contact[].mold_emissivity", K::real, N::optional, "0.5", "", Range{0.0, 1.0, true, false}, "",
@@ -212,6 +277,15 @@ constexpr KeyDescriptor schema[] = {
    "Linear bulk viscosity coefficient (damps volumetric ringing)."},
   {"time.energy_ratio_warning", K::real, N::optional, "0.05", "", positive, "",
    "Warn when kinetic / strain energy exceeds this (the paper keeps it below 5 %)."},
+  {"time.reference_motion", K::choice, N::optional, "\"rest\"", "", any, "rest|mold",
+   "The quasi-static motion that mass scaling and the energy audit are taken relative to. `rest`: none (the "
+   "audit's KE is ½ Σ m v²). "
+   "`mold`: at every node the velocity of the nearest mold surface point. A mold that pushes the strand sideways "
+   "(a funnel: 2.7 mm/s at the centreline) carries it in a steady motion without acceleration, hence without "
+   "inertial error, whose kinetic energy with scaled masses is nevertheless many times the strain energy; with "
+   "`mold` the strand starts with that velocity (instead of being struck by the mold at t = 0), mass added by "
+   "scaling moves with it, and the audit's KE is that of the unsteady motion, ½ Σ m (v − v̄)² with v̄ the mean "
+   "velocity over the previous mass-scaling interval (docs/theory.md)."},
   {"time.checkpoint_every", K::real, N::optional, "0.0", "s", non_negative, "",
    "Simulated time between checkpoints; 0 writes one only on SIGINT or failure."},
   {"time.progress_interval", K::real, N::optional, "1.0", "s (wall)", non_negative, "",
@@ -238,9 +312,10 @@ constexpr KeyDescriptor schema[] = {
   {"output.fields", K::choice_list, N::optional,
    "[\"temperature\", \"displacement\", \"stress\", \"equivalent_plastic_strain\", \"liquid_fraction\"]", "", any,
    "temperature|displacement|velocity|stress|equivalent_plastic_strain|liquid_fraction|active_law|"
-   "mass_scaling|gap|contact_pressure",
-   "Fields written to HDF5. `gap` (m) and `contact_pressure` (Pa) are nodal, from the [[contact]] surfaces "
-   "(0 away from them)."},
+   "mass_scaling|gap|contact_pressure|gap_conductance|mold_normal",
+   "Fields written to HDF5. `gap` (m), `contact_pressure` (Pa), `gap_conductance` (h_g, W/(m² K)) and "
+   "`mold_normal` (the mold's unit normal towards the strand, for the tangential stress) are nodal, from the "
+   "[[contact]] surfaces (0 away from them)."},
   {"output.probe", K::section_array, N::optional, "", "", any, "",
    "`[[output.probe]]`: values sampled along a line at every output."},
   {"output.probe[].name", K::string, N::required, "", "", any, "", "Unique name (the CSV file name)."},

@@ -195,27 +195,126 @@ MechanicalBc read_ferrostatic(const TomlReader& r, const Section& s, MechanicalB
   const double t_far = 1.0e6;  // s
   bc.kind = MechanicalBcKind::pressure;
   bc.value = Table1D({0.0, t_far}, {rho * g * z0, rho * g * (z0 + vc * t_far)});
+  if (auto z = r.optional_real(s, "leading_edge")) bc.local_time = LocalTime{true, vc, *z};
   return bc;
+}
+
+FunnelMold read_funnel(const TomlReader& r, const Section& f, double meniscus_level) {
+  FunnelMold m;
+  m.half_width = r.real(f, "half_width");
+  m.narrow_face_thickness = r.real(f, "narrow_face_thickness");
+  m.crown = r.real(f, "crown");
+  m.funnel_length = r.real(f, "funnel_length");
+  m.inner_flat = r.real(f, "inner_flat");
+  m.inflection = r.real(f, "inflection");
+  m.outer_flat = r.real(f, "outer_flat");
+  m.taper = r.real(f, "taper");
+  m.reference_depth = meniscus_level;
+  // The break points in order: 0 ≤ x1 < x2 < x3 < w.
+  if (!(m.inflection > m.inner_flat))
+    r.fail(r.node(f, "inflection"), f.child("inflection"),
+           fmt::format("break points out of order: must be greater than inner_flat (got {} m, inner_flat {} m)",
+                       m.inflection, m.inner_flat));
+  if (!(m.outer_flat > m.inflection))
+    r.fail(r.node(f, "outer_flat"), f.child("outer_flat"),
+           fmt::format("break points out of order: must be greater than inflection (got {} m, inflection {} m)",
+                       m.outer_flat, m.inflection));
+  if (!(m.half_width > m.outer_flat))
+    r.fail(r.node(f, "half_width"), f.child("half_width"),
+           fmt::format("break points out of order: must be greater than outer_flat (got {} m, outer_flat {} m)",
+                       m.half_width, m.outer_flat));
+  // Two tangent arcs with horizontal ends describe a crown up to the transition's width (a 90° meeting angle).
+  if (!(m.crown < m.outer_flat - m.inner_flat))
+    r.fail(r.node(f, "crown"), f.child("crown"),
+           fmt::format("must be less than outer_flat − inner_flat = {} m for the two arcs (got {} m)",
+                       m.outer_flat - m.inner_flat, m.crown));
+  return m;
+}
+
+RectangleMold read_rectangle(const TomlReader& r, const Section& q) {
+  RectangleMold m;
+  m.half_width_x = r.real(q, "half_width_x");
+  m.half_width_y = r.real(q, "half_width_y");
+  m.corner_radius = r.real(q, "corner_radius");
+  m.taper = r.real(q, "taper");
+  if (!(m.corner_radius < std::min(m.half_width_x, m.half_width_y)))
+    r.fail(r.node(q, "corner_radius"), q.child("corner_radius"),
+           fmt::format("must be less than both half widths (got {} m)", m.corner_radius));
+  return m;
+}
+
+ProfileMold read_profiles(const TomlReader& r, const std::vector<Section>& sections) {
+  ProfileMold m;
+  for (const Section& p : sections) {
+    const double z = r.real(p, "depth");
+    if (!m.depths.empty() && !(z > m.depths.back()))
+      r.fail(r.node(p, "depth"), p.child("depth"),
+             fmt::format("depths out of order: must be greater than the previous profile's {} m (got {} m)",
+                         m.depths.back(), z));
+    std::vector<std::array<double, 2>> pts;
+    for (const auto& v : r.point_list(p, "points")) pts.push_back({v[0], v[1]});
+    if (!m.points.empty() && pts.size() != m.points.front().size())
+      r.fail(r.node(p, "points"), p.child("points"),
+             fmt::format("has {} points, the first profile {} (every depth needs the same vertices)", pts.size(),
+                         m.points.front().size()));
+    m.depths.push_back(z);
+    m.points.push_back(std::move(pts));
+  }
+  return m;
 }
 
 ContactConfig read_contact(const TomlReader& r, const Section& s) {
   ContactConfig c;
   c.group = r.string(s, "group");
   c.where = r.ref(r.node(s, "group"), s.child("group"));
-  c.mold = r.point_list(s, "mold");
-  c.velocity_x = r.table(s, "velocity_x");
-  c.velocity_y = r.table(s, "velocity_y");
-  c.taper = r.real(s, "taper");
+  // Exactly one mold form.
+  const Section funnel = r.section(s, "funnel"), rectangle = r.section(s, "rectangle");
+  const std::vector<Section> profiles = r.section_array(s, "profile");
+  const char* forms[] = {"mold", "funnel", "rectangle", "profile"};
+  const char* given = nullptr;
+  for (const char* k : forms)
+    if (r.has(s, k)) {
+      if (given)
+        r.fail(r.node(s, k), s.child(k), fmt::format("give one mold form: {} is already given", s.child(given)));
+      given = k;
+    }
+  if (!given) r.fail_missing(s, "mold", "or a funnel, rectangle or profile");
+  const bool polyline = std::string_view(given) == "mold";
   c.casting_speed = r.real(s, "casting_speed");
-  if (c.taper > 0.0 && !(c.casting_speed > 0.0))
-    r.fail_missing(s, "casting_speed", "a taper needs the casting speed to become a rate");
-  c.taper_center = r.point(s, "taper_center");
+  c.meniscus_level = r.real(s, "meniscus_level");
+  if (polyline) {
+    c.mold = r.point_list(s, "mold");
+    c.velocity_x = r.table(s, "velocity_x");
+    c.velocity_y = r.table(s, "velocity_y");
+    c.taper = r.real(s, "taper");
+    if (c.taper > 0.0 && !(c.casting_speed > 0.0))
+      r.fail_missing(s, "casting_speed", "a taper needs the casting speed to become a rate");
+    c.taper_center = r.point(s, "taper_center");
+    for (const char* k : {"meniscus_level", "leading_edge"})
+      r.refuse(s, k, "applies to a depth-dependent mold (funnel, rectangle or profile), not to a polyline");
+  } else {
+    for (const char* k : {"velocity_x", "velocity_y", "taper", "taper_center"})
+      r.refuse(s, k, fmt::format("applies to a polyline mold only (the {} form gives its own motion)", given));
+    if (!(c.casting_speed > 0.0))
+      r.fail(r.node(s, "casting_speed") ? r.node(s, "casting_speed") : s.anchor, s.child("casting_speed"),
+             fmt::format("a {} mold needs casting_speed > 0 (the slice moves down it)", given));
+    const toml::node* at = r.node(s, given);
+    c.profile_where = r.ref(at, s.child(given));
+    if (funnel.table) c.profile = read_funnel(r, funnel, c.meniscus_level);
+    if (rectangle.table) c.profile = read_rectangle(r, rectangle);
+    if (!profiles.empty()) c.profile = read_profiles(r, profiles);
+    if (auto z = r.optional_real(s, "leading_edge")) c.local_time = LocalTime{true, c.casting_speed, *z};
+  }
   c.friction = r.real(s, "friction");
   c.penalty_scale = r.real(s, "penalty_scale");
   c.mold_temperature = r.table(s, "mold_temperature");
   c.critical_gap = r.real(s, "critical_gap");
   if (auto t = r.optional_table(s, "gas_conductivity")) c.gas_conductivity = *t;
   c.contact_resistance = r.real(s, "contact_resistance");
+  if (auto h0 = r.optional_real(s, "h0")) {
+    r.refuse(s, "contact_resistance", "give either h0 or contact_resistance: with h0, R_c follows from continuity at d0");
+    c.contact_conductance = *h0;
+  }
   c.strand_emissivity = r.real(s, "strand_emissivity");
   c.mold_emissivity = r.real(s, "mold_emissivity");
   return c;
@@ -245,7 +344,7 @@ MechanicalBc read_mechanical_bc(const TomlReader& r, const Section& s) {
     for (double& c : bc.normal) c /= len;
     return bc;
   }
-  for (const char* k : {"casting_speed", "liquid_density", "meniscus_depth", "gravity"})
+  for (const char* k : {"casting_speed", "liquid_density", "meniscus_depth", "gravity", "leading_edge"})
     r.refuse(s, k, "only applies to type = \"ferrostatic\"");
   if (bc.kind == MechanicalBcKind::pressure) {
     r.refuse(s, "components", "does not apply to type = \"pressure\" (it acts along the facet normal)");
@@ -282,6 +381,7 @@ TimeControl read_time(const TomlReader& r, const Section& root) {
   t.thermal_subcycling = r.boolean(s, "thermal_subcycling");
   t.bulk_viscosity = r.real(s, "bulk_viscosity");
   t.energy_ratio_warning = r.real(s, "energy_ratio_warning");
+  t.mold_reference_motion = r.choice(s, "reference_motion") == "mold";
   t.checkpoint_every = r.real(s, "checkpoint_every");
   t.progress_interval = r.real(s, "progress_interval");
   return t;

@@ -12,7 +12,10 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <type_traits>
+#include <variant>
 
+#include "meniscus/contact/mold_surface.hpp"
 #include "meniscus/core/error.hpp"
 #include "meniscus/input/parse_deck.hpp"
 
@@ -87,6 +90,64 @@ SourceRef sibling(SourceRef where, std::string_view key) {
   return where;
 }
 
+/// A node of `group` whose local time would be negative (below the leading edge, z > leading_edge), or a 2D mesh.
+void require_local_time(const Mesh& mesh, const LocalTime& lt, const std::string& group, const SourceRef& where) {
+  if (mesh.dim() != 3) fail(where, "local time applies to a 3D piece of strand; this mesh is 2D");
+  const NodeSet* ns = mesh.find_node_set(group);
+  if (!ns) return;
+  for (int node : ns->nodes) {
+    const double z = mesh.coordinates[static_cast<std::size_t>(node) * 3 + 2];
+    if (z > lt.leading_edge + 1e-9)
+      fail(where, fmt::format("node {} of '{}' lies below the leading edge (z = {} m > {} m): every node must "
+                              "reach the meniscus at t ≥ 0", mesh.node_source_ids.empty() ? node : mesh.node_source_ids[node],
+                              group, z, lt.leading_edge));
+  }
+}
+
+/// The mold at t = 0 (each node at the depth where it meets the mold) must not cut into the strand: a mold that
+/// starts inside it would fire the penalty springs at once. Tolerance 1 nm (round-off of a mesh drawn on it).
+void require_mold_outside_strand(const Mesh& mesh, const ContactConfig& c) {
+  const NodeSet* ns = mesh.find_node_set(c.group);
+  if (!ns) return;
+  const bool polyline = std::holds_alternative<std::monostate>(c.profile);
+  SourceRef where = polyline ? sibling(c.where, "mold") : c.profile_where;
+  if (c.local_time.active) require_local_time(mesh, c.local_time, c.group, sibling(c.where, "leading_edge"));
+  std::array<double, 2> centroid{};
+  const int n = mesh.num_nodes();
+  for (int i = 0; i < n; ++i)
+    for (int d = 0; d < 2; ++d) centroid[d] += mesh.coordinates[static_cast<std::size_t>(i) * 3 + d] / n;
+  MoldSurface line;
+  if (polyline) {
+    std::vector<std::array<double, 2>> v;
+    for (const auto& p : c.mold) v.push_back({p[0], p[1]});
+    line = MoldSurface(std::move(v), c.velocity_x, c.velocity_y, c.taper, c.casting_speed,
+                       {c.taper_center[0], c.taper_center[1]}, centroid);
+  }
+  const double side = std::holds_alternative<ProfileMold>(c.profile) ? profile_side(std::get<ProfileMold>(c.profile), centroid) : 1.0;
+  const double z = c.meniscus_level;
+  double worst = 0.0;
+  int worst_node = -1;
+  for (int node : ns->nodes) {
+    const double* x = &mesh.coordinates[static_cast<std::size_t>(node) * 3];
+    const double g = std::visit(
+        [&](const auto& form) {
+          using Form = std::decay_t<decltype(form)>;
+          if constexpr (std::is_same_v<Form, std::monostate>) return line.closest(x[0], x[1]).gap;
+          else if constexpr (std::is_same_v<Form, ProfileMold>) return mold_point(form, x[0], x[1], 0, 0, z, c.casting_speed, side).gap;
+          else return mold_point(form, x[0], x[1], 0, 0, z, c.casting_speed).gap;
+        },
+        c.profile);
+    if (g < worst) worst = g, worst_node = node;
+  }
+  if (worst < -1e-9) {
+    const double* x = &mesh.coordinates[static_cast<std::size_t>(worst_node) * 3];
+    fail(where, fmt::format("the mold starts inside the strand: at depth Z = {} m it cuts {:.4g} m into node {} of "
+                            "'{}' at ({:.6g}, {:.6g}, {:.6g}) m; a mold must start on or outside the strand surface",
+                            z, -worst, mesh.node_source_ids.empty() ? worst_node : mesh.node_source_ids[worst_node],
+                            c.group, x[0], x[1], x[2]));
+  }
+}
+
 }  // namespace
 
 void validate_deck_against_mesh(const Deck& deck, const Mesh& mesh) {
@@ -120,7 +181,12 @@ void validate_deck_against_mesh(const Deck& deck, const Mesh& mesh) {
     if (bc.components[2] && mesh.dim() == 2)
       fail(sibling(bc.where, "components"), "component z on a 2D mesh (only x and y exist)");
   }
-  for (const auto& c : deck.contacts) require_facets(mesh, c.where, c.group, "a mold contact");
+  for (const auto& c : deck.contacts) {
+    require_facets(mesh, c.where, c.group, "a mold contact");
+    require_mold_outside_strand(mesh, c);
+  }
+  for (const auto& bc : deck.mechanical_bcs)
+    if (bc.local_time.active) require_local_time(mesh, bc.local_time, bc.group, sibling(bc.where, "leading_edge"));
 }
 
 }  // namespace meniscus

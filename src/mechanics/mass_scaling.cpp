@@ -30,10 +30,31 @@ void compute_scaled_masses(Model& m, double target_dt, double f, double b1) {
 }
 
 void conserve_momentum(Model& m) {
+  if (!m.reference_velocity.empty()) {
+    // Added mass arrives moving with the reference motion: the momentum of v − v_ref is conserved.
+    for (int i = 0; i < m.num_nodes; ++i) {
+      const double ratio = m.mass_previous[i] / m.mass[i];
+      for (int d = 0; d < 3; ++d) {
+        const std::size_t k = static_cast<std::size_t>(i) * 3 + d;
+        m.v[k] = m.reference_velocity[k] + (m.v[k] - m.reference_velocity[k]) * ratio;
+      }
+    }
+    return;
+  }
   for (int i = 0; i < m.num_nodes; ++i) {
     const double ratio = m.mass_previous[i] / m.mass[i];
     for (int d = 0; d < 3; ++d) m.v[static_cast<std::size_t>(i) * 3 + d] *= ratio;
   }
+}
+
+void update_mean_velocity(Model& m, double t) {
+  if (m.t_at_last_pass >= 0.0 && t > m.t_at_last_pass) {
+    m.mean_velocity.resize(m.u.size());
+    const double r = 1.0 / (t - m.t_at_last_pass);
+    for (std::size_t k = 0; k < m.u.size(); ++k) m.mean_velocity[k] = (m.u[k] - m.u_at_last_pass[k]) * r;
+  }
+  m.u_at_last_pass = m.u;
+  m.t_at_last_pass = t;
 }
 
 }  // namespace meniscus

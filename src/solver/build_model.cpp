@@ -273,6 +273,7 @@ Model build_model(const Deck& deck, const Mesh& mesh) {
       integrate_facets(mesh, facet_set(mesh, bc.group, bc.where), corner_nodes, p.entry_corner, area,
                        p.entry_area_normal);
       p.value = bc.value;
+      p.local_time = bc.local_time;
       m.pressures.push_back(std::move(p));
       continue;
     }

@@ -89,6 +89,18 @@ struct OutputFields {
       if (wants(out, "gap")) add("gap", g, 1, false);
       if (wants(out, "contact_pressure")) add("contact_pressure", p, 1, false);
     }
+    if (wants(out, "gap_conductance") || wants(out, "mold_normal")) {
+      std::vector<double> h(m.num_nodes, 0.0), n(static_cast<std::size_t>(m.num_nodes) * 3, 0.0);
+      for (const MoldContact& c : sim.contacts()) {
+        const std::vector<double> hc = c.heat_transfer_coefficients(m, sim.time());
+        for (std::size_t k = 0; k < c.nodes().size(); ++k) {
+          h[c.nodes()[k]] = hc[k];
+          for (int d = 0; d < 2; ++d) n[static_cast<std::size_t>(c.nodes()[k]) * 3 + d] = c.normals()[k * 2 + d];
+        }
+      }
+      if (wants(out, "gap_conductance")) add("gap_conductance", h, 1, false);
+      if (wants(out, "mold_normal")) add("mold_normal", n, 3, false);
+    }
     if (wants(out, "mass_scaling")) {
       std::vector<double> ms(m.num_cells, 1.0);
       for (const Block& b : m.blocks)

@@ -131,6 +131,12 @@ void Simulation::initialize() {
   reduce_step_sums(0.0, owned_enthalpy(), 0.0);
   reduce_limits();
   compute_accelerations(tc.mass_scaling() ? target_dt() : std::max(tc.fixed_dt, 0.0));
+  if (tc.mold_reference_motion) {
+    // The strand enters the mold moving with it (a mold that struck the resting, mass-scaled strand at t = 0
+    // would dissipate as much work as it gave kinetic energy).
+    mold_reference_velocity(contacts_, m, 0.0, m.reference_velocity);
+    for (std::size_t k = 0; k < m.v.size(); ++k) m.v[k] = m.dof_constrained[k] ? 0.0 : m.reference_velocity[k];
+  }
   enthalpy0_ = stored_enthalpy_total_;
   energy_ = EnergyAudit{};
   energy_.added_mass_ratio = added_mass_ratio_;
@@ -224,6 +230,11 @@ double Simulation::kick_and_drift(double dt) {
   const double* a = m.a.data();
   const double* mass = m.mass.data();
   const std::uint8_t* owned = m.node_owned.data();
+  // With time.reference_motion = "mold" the kinetic energy of the unsteady motion: v less its mean over the last
+  // mass-scaling interval, or less the mold-carried velocity until there is one.
+  const double* vr = !m.mean_velocity.empty()        ? m.mean_velocity.data()
+                     : !m.reference_velocity.empty() ? m.reference_velocity.data()
+                                                     : nullptr;
   double ke = 0.0;
   for (int i = 0; i < m.num_nodes; ++i) {
     double v2 = 0.0;
@@ -231,7 +242,8 @@ double Simulation::kick_and_drift(double dt) {
       const std::size_t k = static_cast<std::size_t>(i) * 3 + d;
       v[k] += h * a[k];
       u[k] += dt * v[k];
-      v2 += v[k] * v[k];
+      const double w = vr ? v[k] - vr[k] : v[k];
+      v2 += w * w;
     }
     ke += owned[i] ? 0.5 * mass[i] * v2 : 0.0;
   }
@@ -320,9 +332,13 @@ void Simulation::sum_nodal(double* nodal, int comps, int stride) {
 void Simulation::add_external_loads(double t) {
   Model& m = model_;
   for (const PressureLoad& p : m.pressures) {
-    const double pv = p.value(t);
-    for (std::size_t i = 0; i < p.nodes.size(); ++i)
-      for (int d = 0; d < m.dim; ++d) m.f[static_cast<std::size_t>(p.nodes[i]) * 3 + d] -= pv * p.area_normal[i * 3 + d];
+    const double p_all = p.value(t);
+    for (std::size_t i = 0; i < p.nodes.size(); ++i) {
+      const std::size_t k = static_cast<std::size_t>(p.nodes[i]) * 3;
+      // With local time each node is at its own depth (a table holds its first value before t_in).
+      const double pv = p.local_time.active ? p.value(t - p.local_time.entry_time(m.x[k + 2])) : p_all;
+      for (int d = 0; d < m.dim; ++d) m.f[k + d] -= pv * p.area_normal[i * 3 + d];
+    }
   }
 }
 
@@ -456,6 +472,10 @@ void Simulation::rescale_masses() {
   tie_v.assign(nt, 0.0);
   for (std::size_t k = 0; k < nt; ++k)
     if (!m.ties[k].nodes.empty()) tie_v[k] = m.v[static_cast<std::size_t>(m.ties[k].nodes[0]) * 3 + m.ties[k].component];
+  if (tc.mold_reference_motion) {
+    mold_reference_velocity(contacts_, m, time_, m.reference_velocity);
+    update_mean_velocity(m, time_);
+  }
   conserve_momentum(m);
   // One reduction: each tie's new mass (exact, as in reduce_step_sums; the old one is tie_mass_), and the
   // physical and scaled totals.

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: MIT
 // Node-to-surface penalty contact of the strand's outer boundary with a rigid mold, Coulomb friction, and the
-// gap-dependent heat flow across the interface (issue 5; paper §4, eq. 28).
+// gap-dependent heat flow across the interface (paper §4, eq. 28). The mold is a polyline (mold_surface.hpp) or a
+// section that changes with depth (mold_profile.hpp); a node is at depth Z = Z_m + V_c (t − t_in), t_in its local
+// time (local_time.hpp, eq. 29; 0 in 2D), and has no contact and no mold heat before t_in. The mold's velocity
+// along z is zero in the Lagrangian frame (the frame moves with the strand): axial friction only sticks.
 //
 // Normal (one-sided penalty): f_a = k_a max(0, −g_a) n_a, with the penalty stiffness chosen from the adjacent cell
 //   k_a = s_pen Σ_f (λ+2μ)_c A_{a,f} / h_c,   h_c = V_c / A_f  (the cell's depth behind facet f)
@@ -16,9 +19,12 @@
 // mass are the node's own terms in the nodal sums, so the results do not depend on the rank count (friction
 // included: it sees the whole normal force).
 #pragma once
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <type_traits>
+#include <variant>
 #include <vector>
 
 #include "meniscus/contact/gap_conductance.hpp"
@@ -49,6 +55,14 @@ class MoldContact {
   void add_forces(const Model& model, double t, double dt, std::vector<double>& f);
   /// Q_a = h_g (T_m(t) − T_a) A_a added into heat [node], W. Uses the gaps of the last add_forces. Returns Σ Q_a.
   double add_heat(const Model& model, double t, std::vector<double>& heat) const;
+  /// h_g per contact node at time t (nodes() order; 0 before a node's local time), W/(m² K): for output.
+  std::vector<double> heat_transfer_coefficients(const Model& model, double t) const;
+  /// Depth below the mold top of contact node i at time t, m (its entry depth Z_m before its local time).
+  double depth(std::size_t i, double t) const { return meniscus_level_ + speed_ * std::max(0.0, t - entry_time_[i]); }
+  /// The mold at point X + u of a strand node at z (any node, not only contact nodes) at time t.
+  MoldPoint mold_at(double X, double Y, double ux, double uy, double z, double t) const;
+  /// Whether contact node i is below the meniscus at time t.
+  bool active(std::size_t i, double t) const { return t >= entry_time_[i]; }
 
   /// Recomputes k_a from the blocks' current tangent moduli (keeps the old value where a cell gives none).
   /// Collective when partitioned (one nodal sum across ranks).
@@ -87,13 +101,47 @@ class MoldContact {
   const std::vector<double>& pressure() const { return pressure_; }  ///< Pa per contact node
   const std::vector<double>& area() const { return area_; }          ///< ∫N dA per contact node, m² (m in 2D)
   const std::vector<double>& stiffness() const { return stiffness_; }  ///< N/m per contact node
+  const std::vector<double>& normals() const { return normal_; }  ///< mold normal per contact node (x, y), last add_forces
+  const std::vector<double>& entry_times() const { return entry_time_; }  ///< t_in per contact node, s
   const ContactSums& sums() const { return sums_; }
   const MoldSurface& mold() const { return mold_; }
+  const MoldProfile& profile() const { return profile_; }
   const GapConductance& conductance() const { return conductance_; }
   double mold_temperature(double t) const { return mold_temperature_(t); }
 
  private:
-  MoldSurface mold_;
+  /// The contact loop for one mold form: `closest(X, Y, ux, uy, Z)` gives a node's MoldPoint.
+  template <class Closest>
+  void add_forces_with(const Model& model, double t, double dt, std::vector<double>& f, const Closest& closest);
+  /// fn(closest) with the closest-point function of this contact's mold form (chosen once per call, so the node
+  /// loops are compiled for each form).
+  template <class Fn>
+  decltype(auto) with_closest(Fn&& fn) const {
+    return std::visit(
+        [&](const auto& form) -> decltype(auto) {
+          using Form = std::decay_t<decltype(form)>;
+          if constexpr (std::is_same_v<Form, std::monostate>)
+            return fn([this](double X, double Y, double ux, double uy, double) { return mold_.closest(X, Y, ux, uy); });
+          else if constexpr (std::is_same_v<Form, ProfileMold>)
+            return fn([this, &form](double X, double Y, double ux, double uy, double z) {
+              return mold_point(form, X, Y, ux, uy, z, speed_, side_);
+            });
+          else
+            return fn([this, &form](double X, double Y, double ux, double uy, double z) {
+              return mold_point(form, X, Y, ux, uy, z, speed_);
+            });
+        },
+        profile_);
+  }
+
+  MoldSurface mold_;           ///< the polyline form (profile_ holds monostate)
+  MoldProfile profile_;        ///< a depth-dependent form
+  double side_ = 1.0;          ///< orientation of a ProfileMold polyline (profile_side)
+  double speed_ = 0.0;         ///< V_c of the depth-dependent forms, m/s
+  double meniscus_level_ = 0.0;  ///< Z_m, m
+  LocalTime local_time_;
+  std::vector<double> entry_time_;  ///< t_in per contact node, s (0 without local time)
+  std::vector<double> normal_;      ///< mold normal per contact node, 2 components
   GapConductance conductance_;
   Table1D mold_temperature_;
   double friction_ = 0.1, penalty_scale_ = 1.0;
@@ -117,6 +165,11 @@ class MoldContact {
   std::vector<double> friction_force_;  ///< f_t per node, 3 components
   ContactSums sums_;
 };
+
+/// The motion the molds carry the strand with (time.reference_motion = "mold"): at every node the velocity of the
+/// nearest mold surface point (over all contacts, the smallest |gap|), m/s, 3 per node (z = 0).
+void mold_reference_velocity(const std::vector<MoldContact>& contacts, const Model& model, double t,
+                             std::vector<double>& v);
 
 /// One MoldContact per [[contact]] of the deck.
 std::vector<MoldContact> make_mold_contacts(const Deck& deck, const Mesh& mesh, const Model& model,

@@ -11,6 +11,8 @@
 #include <utility>
 #include <vector>
 
+#include "meniscus/contact/local_time.hpp"
+#include "meniscus/contact/mold_profile.hpp"
 #include "meniscus/core/table.hpp"
 
 namespace meniscus {
@@ -112,16 +114,23 @@ struct MechanicalBc {
   Table1D value;                     ///< m (displacement), m/s (velocity), Pa (pressure, outward load) vs time s
   std::array<double, 3> normal{};    ///< symmetry: unit normal of the plane (any orientation)
   SourceRef normal_where;            ///< symmetry: where the normal is given
+  LocalTime local_time;              ///< ferrostatic in 3D: p at each node's local time t − t_in (eq. 29)
 };
 
 // ---------------------------------------------------------------- mold contact
-/// A rigid mold wall against the strand's outer surface (issue 5): node-to-polyline penalty contact with Coulomb
-/// friction and the gap-dependent heat transfer of paper eq. 28. The polyline lies in the x-y plane;
-/// in 3D it is extruded along z (tested with a hex block pressed on it).
+/// A rigid mold wall against the strand's outer surface: node-to-surface penalty contact with Coulomb friction and
+/// the gap-dependent heat transfer of paper eq. 28. The mold is either a polyline in the x-y plane moved by
+/// taper and translation tables (`mold`), or a cross-section that changes with depth below the mold top
+/// (`profile`: funnel, rectangle or profiles at a few depths, contact/mold_profile.hpp). In 3D the section is
+/// extruded along z, each node at its own depth when `local_time` is on.
 struct ContactConfig {
   SourceRef where;
   std::string group;  ///< facet set of the strand surface that may touch the mold
-  std::vector<std::array<double, 3>> mold;  ///< polyline vertices at t = 0, m (z ignored)
+  std::vector<std::array<double, 3>> mold;  ///< polyline vertices at t = 0, m (z ignored); empty with `profile`
+  MoldProfile profile;                      ///< a depth-dependent section (monostate: the polyline `mold`)
+  SourceRef profile_where;                  ///< where the section is given
+  double meniscus_level = 0.0;  ///< Z_m, m below the mold top: the slice (the 3D leading edge) is there at t = 0
+  LocalTime local_time;         ///< 3D: each node at Z_m + V_c (t − t_in(z)) (eq. 29)
   Table1D velocity_x{0.0}, velocity_y{0.0};  ///< rigid translation velocity of the mold, m/s vs time s
   double taper = 0.0;          ///< 1/m: fraction of the mold width lost per metre below the meniscus
   double casting_speed = 0.0;  ///< m/s: distance below the meniscus is casting_speed · t
@@ -131,7 +140,8 @@ struct ContactConfig {
   Table1D mold_temperature{150.0};  ///< hot-face temperature, °C vs time s
   double critical_gap = 1.0e-4;     ///< d0, m: h = h(d0) for gaps below it
   Table1D gas_conductivity;         ///< W/(m K) vs mean gap temperature °C (default: air, Incropera)
-  double contact_resistance = 0.0;  ///< R_c, m² K/W
+  double contact_resistance = 0.0;  ///< R_c, m² K/W (with h0 it follows from continuity at d0)
+  double contact_conductance = 0.0; ///< h0, W/(m² K) for gaps ≤ d0; 0: eq. 28 at d0
   double strand_emissivity = 0.8, mold_emissivity = 0.5;
 };
 
@@ -148,6 +158,9 @@ struct TimeControl {
   bool thermal_subcycling = true;    ///< thermal sub-steps inside one mechanical step when its limit is lower
   double bulk_viscosity = 0.06;      ///< linear bulk viscosity coefficient (damps volumetric ringing)
   double energy_ratio_warning = 0.05;  ///< warn when kinetic/strain energy exceeds this (the paper's 5 %)
+  /// The strand's quasi-static motion is the one its molds carry it with (reference_motion = "mold"): it starts
+  /// with that velocity, mass scaling adds mass moving with it, and the audit's KE is that of v − v_mold.
+  bool mold_reference_motion = false;
   double checkpoint_every = 0.0;     ///< s of simulated time; 0 = only on SIGINT/failure
   double progress_interval = 1.0;    ///< s of wall time between progress lines
 };

@@ -20,7 +20,14 @@ void compute_scaled_masses(Model& model, double target_dt, double safety_factor,
 /// Added mass arrives at rest: v ← v m_old/m_new node by node (ties are restored by the caller, which can sum
 /// their masses over every rank: a tie keeps its total momentum, v = V Σm_old/Σm_new). Keeping v
 /// instead would create momentum wherever a moving node gains mass (a cell that has just solidified next to a
-/// contracting shell). Call once the nodal masses are complete.
+/// contracting shell). Call once the nodal masses are complete. With a model.reference_velocity (the motion the
+/// molds carry the strand with) the added mass arrives moving with it: v ← v_ref + (v − v_ref) m_old/m_new.
 void conserve_momentum(Model& model);
+
+/// At a mass-scaling pass at time t: model.mean_velocity ← (u − u_at_last_pass)/(t − t_at_last_pass), the mean
+/// velocity since the last pass (once there was one), then u_at_last_pass ← u. The energy audit takes the kinetic
+/// energy of v minus it: the unsteady motion, which is what scaled masses turn into inertial error (a steady
+/// motion has no acceleration).
+void update_mean_velocity(Model& model, double t);
 
 }  // namespace meniscus

@@ -9,6 +9,7 @@
 #include <variant>
 #include <vector>
 
+#include "meniscus/contact/local_time.hpp"
 #include "meniscus/core/corner_sum.hpp"
 #include "meniscus/core/table.hpp"
 #include "meniscus/element/element_geometry.hpp"
@@ -129,6 +130,7 @@ struct PressureLoad {
   std::vector<std::int32_t> nodes;  ///< the facet nodes this rank owns, increasing (lump_boundary_terms)
   std::vector<double> area_normal;  ///< their whole ∫ N_a n dA (3 each)
   Table1D value;                    ///< Pa vs s; traction = −p n
+  LocalTime local_time;             ///< 3D ferrostatic: node a is loaded with value(t − t_in(z_a)) (eq. 29)
 };
 
 /// The out-of-plane strain of generalized plane strain: one global DOF advanced like any other.
@@ -154,6 +156,11 @@ struct Model {
   std::vector<double> mass_previous;  ///< scratch of the mass-scaling pass (momentum conservation)
   std::vector<std::uint8_t> dof_constrained;  ///< per dof: 1 when a kinematic BC controls it
   std::vector<std::uint8_t> node_owned;  ///< 1 where this rank counts the node in global sums (all in serial)
+  // time.reference_motion = "mold" (empty otherwise): the velocity the molds carry each node with, m/s [node*3 + d]
+  // (mass scaling adds mass moving with it); for the energy audit the mean velocity over the previous
+  // mass-scaling interval (the steady part of the motion), from the displacement and time at the last pass.
+  std::vector<double> reference_velocity, mean_velocity, u_at_last_pass;
+  double t_at_last_pass = -1.0;
 
   // Thermal.
   std::vector<double> T;            ///< °C
