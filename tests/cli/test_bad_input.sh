@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
-# Bad input stops before anything is written. For every deck in tests/input/bad/ (with its `# set:` overrides):
+# Bad input stops before anything is written. For every deck in tests/input/bad/ and tests/input/mesh_bad/ (with
+# its `# set:` overrides):
 # `meniscus check` exits 2 and prints "<deck><expect>" on stderr, where `# expect:` gives the text after the
 # file path (":LINE:COL: key: message" or ": --set k=v: key: message"), and `meniscus run DECK -o DIR` exits 2
 # with the same message and leaves DIR non-existent. Then a gmsh mesh with one inverted quad: exit 2, the
@@ -31,7 +32,7 @@ check_one() {
 }
 export -f check_one
 
-decks=("$SRC"/tests/input/bad/*.toml)
+decks=("$SRC"/tests/input/bad/*.toml "$SRC"/tests/input/mesh_bad/*.toml)
 ((${#decks[@]} >= 20)) || fail "only ${#decks[@]} decks in tests/input/bad"
 printf '%s\0' "${decks[@]}" | xargs -0 -n1 -P8 bash -c 'check_one "$1"' _ >bad_decks.log 2>&1
 while IFS= read -r line; do fail "${line#FAIL }"; done < <(grep '^FAIL ' bad_decks.log)

@@ -1,7 +1,7 @@
-foreach(t gap_conductance contact_deck)
+foreach(t gap_conductance contact_deck mold_profile)
   meniscus_add_test(NAME test_contact_${t} SOURCES test_${t}.cpp LIBS meniscus_contact meniscus_input LABELS contact)
 endforeach()
-foreach(t block billet)
+foreach(t block billet local_time funnel)
   meniscus_add_test(NAME test_contact_${t} SOURCES test_${t}.cpp LIBS meniscus_contact meniscus_solver meniscus_input
                     LABELS contact)
   target_include_directories(test_contact_${t} PRIVATE ${PROJECT_SOURCE_DIR}/tests)

@@ -130,6 +130,71 @@ TEST(MoldContact, PressedHexBlockOnAnExtrudedMoldCarriesTheLoad) {
               pen_sum / samples / g_static);
 }
 
+TEST(MoldContact, HexBlockPressedOntoTheCurvedFunnelSurfaceCarriesTheLoad) {
+  // A hex block (8 × 4 × 4 cells, 25 × 5 × 4 mm) whose top face lies on the funnel's wide face across the
+  // inflection point, where the surface is steepest (slope 0.11 at this depth), pressed up into the mold by a
+  // pressure on its bottom face (a copy of the top, 5 mm lower). With local time each z has its own depth, so the
+  // surface also tilts along z (0.12 mm over the 4 mm). The mold moves at a casting speed slow enough (1 mm/s:
+  // 0.4 nm during the test, against a 46 nm penalty penetration) to stand still. x is fixed at one end: the slope
+  // pushes the block sideways.
+  const double p0 = 10e6, ramp = 60e-6, hold = 60e-6, W = 0.025, H = 0.005, D = 0.004, x0 = 0.29;
+  ContactConfig c;
+  c.group = "ymax";
+  c.friction = 0.1;
+  c.mold_temperature = Table1D(20.0);
+  c.casting_speed = 1e-3;
+  c.meniscus_level = 0.1;
+  FunnelMold f;  // the docs/funnel.md funnel
+  c.profile = f;
+  c.local_time = LocalTime{true, c.casting_speed, -0.3};  // every z below the meniscus already: Z = 0.4 + z
+  auto depth = [&](double z) { return c.meniscus_level + (z - c.local_time.leading_edge); };
+  Mesh mesh = make_box_mesh(BoxSpec{{8, 4, 4}, {W, H, D}, {x0, 0, 0}, 3});
+  for (std::size_t i = 0; i * 3 < mesh.coordinates.size(); ++i) {
+    double* X = &mesh.coordinates[i * 3];
+    X[1] += funnel_wide_face(f, X[0], depth(X[2])) - H;
+  }
+  Deck d = pressed_deck(p0, ramp, 0.1);
+  d.contacts = {c};
+  d.mechanical_bcs[0].group = "ymin";  // the pressure, pushing up (+y) into the mold
+  d.mechanical_bcs.push_back(test::fixed("xmin", true, false));
+  d.mechanical_bcs.push_back(test::fixed("zmin", false, false, true));
+  Simulation s(d, mesh, Communicator::world());
+  s.initialize();
+  const Model& m = s.model();
+  const MoldContact& mc = s.contacts()[0];
+  EXPECT_EQ(mc.nodes().size(), 9u * 5u) << "every node of the top face is a contact node";
+  double force = 0.0, pen_sum = 0.0, normal_error = 0.0;
+  int samples = 0;
+  while (s.time() < ramp + hold) {
+    s.step();
+    if (s.time() <= ramp) continue;
+    force += mc.sums().normal_force[1] + mc.sums().friction_force[1];
+    double ag = 0.0, a = 0.0;
+    for (std::size_t i = 0; i < mc.gap().size(); ++i) {
+      ag -= mc.area()[i] * mc.gap()[i], a += mc.area()[i];
+      // The normal the contact used is the surface's at the node's x and depth.
+      const double* X = &m.x[static_cast<std::size_t>(mc.nodes()[i]) * 3];
+      double slope = 0.0;
+      funnel_shape(f, X[0], &slope);
+      slope *= funnel_crown(f, depth(X[2]) + c.casting_speed * s.time());
+      const double len = std::hypot(1.0, slope);
+      normal_error = std::max({normal_error, std::abs(mc.normals()[i * 2] - slope / len),
+                               std::abs(mc.normals()[i * 2 + 1] + 1.0 / len)});
+    }
+    pen_sum += ag / a;
+    ++samples;
+  }
+  ASSERT_GT(samples, 50);
+  // The load's y part: p times the block's plan area W D (the bottom face is curved, its projection is W D).
+  EXPECT_NEAR(-force / samples, p0 * W * D, 0.01 * p0 * W * D);
+  // The penetration is the surface cell's spring under the local normal pressure p cos: within 10 %.
+  const double g_static = p0 * (H / 4) / lambda2mu;
+  EXPECT_NEAR(pen_sum / samples, g_static, 0.1 * g_static);
+  EXPECT_LT(normal_error, 1e-6) << "contact normals against the curved surface's";
+  std::printf("pressed hex on the funnel: force/pWD %.5f, penetration/g_static %.4f, normal error %.2e\n",
+              -force / samples / (p0 * W * D), pen_sum / samples / g_static, normal_error);
+}
+
 TEST(MoldContact, SlidingBlockStopsWhereCoulombFrictionSays) {
   const double p0 = 1e6, mu = 0.3, v0 = 1.0, settle = 60e-6;
   const Mesh mesh = block_mesh();

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <variant>
 
 #include "meniscus/core/error.hpp"
 #include "meniscus/input/parse_deck.hpp"
@@ -17,9 +18,15 @@ TEST(ContactDeck, BilletCaseParses) {
   ASSERT_EQ(d.contacts.size(), 1u);
   const ContactConfig& c = d.contacts[0];
   EXPECT_EQ(c.group, "mold_side");
-  EXPECT_EQ(c.mold.size(), 93u);  // two straight faces and the corner arc in 1° chords
+  // The rounded square mold, tapered about the axis (it replaced a 93-point polyline with 1° chords).
+  ASSERT_TRUE(std::holds_alternative<RectangleMold>(c.profile));
+  const RectangleMold& r = std::get<RectangleMold>(c.profile);
+  EXPECT_DOUBLE_EQ(r.half_width_x, 0.06);
+  EXPECT_DOUBLE_EQ(r.half_width_y, 0.06);
+  EXPECT_DOUBLE_EQ(r.corner_radius, 0.004);
+  EXPECT_DOUBLE_EQ(r.taper, 0.00785);
+  EXPECT_TRUE(c.mold.empty());
   EXPECT_DOUBLE_EQ(c.friction, 0.1);
-  EXPECT_DOUBLE_EQ(c.taper, 0.00785);
   EXPECT_DOUBLE_EQ(c.mold_temperature(10.0), 150.0);
   EXPECT_DOUBLE_EQ(c.critical_gap, 1e-4);
   // The ferrostatic load is a pressure table: 0.049 MPa at mold exit (steel-properties.md §6.2).

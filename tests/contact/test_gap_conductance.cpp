@@ -45,6 +45,26 @@ TEST(GapConductance, EqualsEquation28ForPrescribedGaps) {
   EXPECT_NEAR(h(1e-3, ts, tm), 1.0 / (1e-3 / k_mean + 2e-4) + hr, 1e-9);
 }
 
+TEST(GapConductance, ExplicitH0HoldsToD0AndJoinsEquation28Continuously) {
+  // With h0 the touching interface conducts h0; a wider gap adds (d − d0)/k in series with the contact's own
+  // 1/(h0 − h_rad), radiation in parallel: eq. 28 with R_c = 1/(h0 − h_rad) − d0/k.
+  GapConductance h;
+  h.critical_gap = 1e-4;
+  h.gas_conductivity = air_conductivity_table();
+  h.contact_conductance = 2000.0;
+  const double ts = 1250.0, tm = 150.0;
+  const double hr = radiation_coefficient(ts, tm, 0.8, 0.5), k = h.gas_conductivity(0.5 * (ts + tm));
+  for (double d : {-1e-5, 0.0, 5e-5, 1e-4}) EXPECT_EQ(h(d, ts, tm), 2000.0) << "d = " << d;
+  EXPECT_NEAR(h(1e-4 * (1 + 1e-12), ts, tm), 2000.0, 1e-6) << "continuous at d0";
+  const double rc = 1.0 / (2000.0 - hr) - 1e-4 / k;
+  for (double d : {2e-4, 5e-4, 2e-3}) EXPECT_NEAR(h(d, ts, tm), 1.0 / (d / k + rc) + hr, 1e-9) << "d = " << d;
+  EXPECT_NEAR(h(1.0, ts, tm), hr, 0.1) << "a wide gap conducts by radiation";
+  // Air alone at d0 = 0.1 mm: about 800 W/m² K, the reason the contact value is a deck value.
+  GapConductance air;
+  air.gas_conductivity = air_conductivity_table();
+  EXPECT_NEAR(air(1e-4, 1250.0, 150.0), 800.0, 150.0);
+}
+
 // ------------------------------------------------------------------ mold polyline
 MoldSurface square_corner(double taper = 0.0, double vc = 0.0) {
   // Mold walls x = 1 (walking up) then y = 1 (walking left), strand towards the origin.

@@ -40,6 +40,25 @@ TEST(DeckWithMesh, GoodDecksMatchTheirMesh) {
   }
 }
 
+TEST(DeckWithMesh, MoldStartingInsideTheStrandIsRefused) {
+  // The funnel of cases/funnel_2d.toml with 1 mm less crown than its mesh was drawn for (a coarse mesh: the check
+  // reads only the surface).
+  const fs::path file = deck_path("mesh_bad/funnel_starts_inside_strand.toml");
+  const Deck d = parse_deck(file);
+  const Mesh m = mesh_of(d);
+  try {
+    validate_deck_against_mesh(d, m);
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    EXPECT_EQ(msg.substr(0, file.string().size()), file.string());
+    EXPECT_EQ(msg.substr(file.string().size(), expected_fragment(file).size()), expected_fragment(file)) << msg;
+  }
+  // The same deck with the mesh's crown passes.
+  const Deck good = parse_deck(file, {"contact[0].funnel.crown=0.025"});
+  EXPECT_NO_THROW(validate_deck_against_mesh(good, mesh_of(good)));
+}
+
 TEST(DeckWithMesh, GroupErrorsAgainstTheRealMesh) {
   for (const char* name : {"bad/missing_mesh_group.toml", "bad/wrong_group_kind.toml", "bad/z_component_in_2d.toml",
                            "mesh_bad/symmetry_not_planar.toml"}) {
