@@ -29,7 +29,7 @@ TEST(Billet, ShortRunClosesTheHeatBalanceAndTheMoldCarriesTheFerrostaticLoad) {
   // (0.68 at this step, 0.19 at 5e-5 s, 0.022 at 2.5e-5 s).
   const Case c = load_case(MENISCUS_SOURCE_DIR "/cases/billet.toml",
                            {"time.target_dt=1e-4", "mesh.parameters.h_t=1e-3", "mesh.parameters.h_mold=0.5e-3",
-                            "mesh.parameters.h_liquid=1.2e-3", "contact[0].taper=0.0", "mesh.parameters.octant=0",
+                            "mesh.parameters.h_liquid=1.2e-3", "contact[0].rectangle.taper=0.0", "mesh.parameters.octant=0",
                             "mechanical_bc[1].normal=[0,1]"});
   ASSERT_TRUE(c.deck.thermal_bcs.empty()) << "the heat check below assumes the gap is the only heat path";
   Simulation s(c.deck, c.mesh, Communicator::world());
