@@ -17,6 +17,11 @@ meniscus_rank_test(mpi_rank_invariance_weiner_boley_3d ${PROJECT_SOURCE_DIR}/cas
 meniscus_rank_test(mpi_rank_invariance_billet ${PROJECT_SOURCE_DIR}/cases/billet.toml
                    --set time.end=0.1 --set "output.times=[0.05,0.1]")
 
+# The 3D funnel piece: depth-dependent mold, local time, the mold-carried reference motion (a coarse mesh).
+meniscus_rank_test(mpi_rank_invariance_funnel_3d ${PROJECT_SOURCE_DIR}/cases/funnel_3d.toml
+                   --set mesh.parameters.h_t=0.01 --set mesh.parameters.h_mold=2e-3 --set mesh.parameters.h_liquid=5e-3
+                   --set mesh.parameters.nz=5 --set time.end=0.02 --set "output.times=[0.01,0.02]" --set output.interval=0)
+
 # Repartitioning from the state (parallel.rebalance_interval, solid_cell_weight, weighted restart) keeps the bits.
 add_test(NAME mpi_rebalance_billet
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/rebalance.sh $<TARGET_FILE:meniscus_cli> $<TARGET_FILE:compare_results>
