@@ -173,13 +173,17 @@ def report(out, docs):
         print("\nh0 sweep (17 s): σ extremes against Figure 8 (-3.6 / +1.75 MPa), K of s = K √t (t ≥ 2 s) "
               f"against the billet law {K_LAW[0]}-{K_LAW[1]} mm/√s")
         with open(os.path.join(docs, "billet_h0.csv"), "w") as f:
-            f.write("h0_W_m2K,sigma_min_MPa,sigma_max_MPa,K_solidus,K_fs05,K_liquidus,solidus_mm,fs05_mm,liquidus_mm\n")
+            f.write("h0_W_m2K,sigma_min_MPa,sigma_max_MPa,K_solidus,K_fs05,K_liquidus,solidus_mm,fs05_mm,liquidus_mm,"
+                    "K17_solidus,K17_fs05,K17_liquidus\n")
             for h, r in res:
+                k17 = [v / math.sqrt(r["t_end"]) for v in r["fronts_end"]]
                 f.write(f"{h:.0f},{r['min']:.3f},{r['max']:.3f},{r['K'][0]:.3f},{r['K'][1]:.3f},{r['K'][2]:.3f},"
-                        f"{r['fronts_end'][0]:.3f},{r['fronts_end'][1]:.3f},{r['fronts_end'][2]:.3f}\n")
-                print(f"  h0 {h:.0f}: σ {r['min']:.2f} / {r['max']:.2f} MPa; K solidus {r['K'][0]:.2f}, f_s=0.5 "
-                      f"{r['K'][1]:.2f}, liquidus {r['K'][2]:.2f}; fronts at 17 s {r['fronts_end'][0]:.2f} / "
-                      f"{r['fronts_end'][1]:.2f} / {r['fronts_end'][2]:.2f} mm")
+                        f"{r['fronts_end'][0]:.3f},{r['fronts_end'][1]:.3f},{r['fronts_end'][2]:.3f},"
+                        f"{k17[0]:.3f},{k17[1]:.3f},{k17[2]:.3f}\n")
+                print(f"  h0 {h:.0f}: σ {r['min']:.2f} / {r['max']:.2f} MPa; K (fit t ≥ 2 s) solidus {r['K'][0]:.2f}, "
+                      f"f_s=0.5 {r['K'][1]:.2f}, liquidus {r['K'][2]:.2f}; fronts at 17 s {r['fronts_end'][0]:.2f} / "
+                      f"{r['fronts_end'][1]:.2f} / {r['fronts_end'][2]:.2f} mm (K = s/√17: {k17[0]:.2f} / {k17[1]:.2f} / "
+                      f"{k17[2]:.2f})")
         hs = [h for h, _ in res]
         fig, axes = plt.subplots(1, 2, figsize=(10, 4))
         w = 60.0
@@ -187,7 +191,7 @@ def report(out, docs):
         axes[0].bar([h + w / 2 for h in hs], [r["max"] for _, r in res], w, label="σ max (tensile island)")
         for v, lab in ((-3.6, "Figure 8: −3.6"), (1.75, "Figure 8: +1.75")):
             axes[0].axhline(v, color="gray", ls=":")
-            axes[0].text(hs[0] - 150, v, lab, fontsize=7, va="bottom")
+            axes[0].text(hs[-1] + 40, v, lab, fontsize=7, va="bottom", ha="right")
         axes[0].set_xlabel("h0 (W/m² K)")
         axes[0].set_ylabel("stress at 17 s (MPa)")
         axes[0].legend(fontsize=8)

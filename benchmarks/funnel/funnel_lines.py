@@ -72,7 +72,7 @@ class Run:
             if w == 0.0:
                 continue
             c = self.centres[cells, :2] - p
-            inward = -np.asarray(normal)
+            inward = np.asarray(normal)  # the mold normal points into the strand
             depth = c @ inward
             lateral = np.abs(c @ np.array([-inward[1], inward[0]]))
             half = width if width is not None else 0.6e-3
@@ -120,6 +120,14 @@ def front_depth(depth, temps, iso):
     return depth[-1]
 
 
+def crossing(x, y, level):
+    """First x where y (sampled at x) reaches level, linear between samples; x[-1] if it never does."""
+    k = int(np.argmax(y >= level)) if np.any(y >= level) else len(x) - 1
+    if k == 0 or y[k] == y[k - 1]:
+        return x[k]
+    return x[k - 1] + (level - y[k - 1]) / (y[k] - y[k - 1]) * (x[k] - x[k - 1])
+
+
 def centre_metrics(run, t, z=None):
     """Numbers for the tables: the centreline's surface T, fronts (solidus, f_s = 0.5, liquidus), σ_t profile."""
     _, g = run.step(t)
@@ -137,8 +145,7 @@ def centre_metrics(run, t, z=None):
     fl = g["liquid_fraction"][:]
     fl_line = run.normal_profile(g, fl, p, (0.0, -1.0), np.linspace(0, 16e-3, 161), z)
     dd = np.linspace(0, 16e-3, 161)
-    k = int(np.argmax(fl_line >= 0.5)) if np.any(fl_line >= 0.5) else len(dd) - 1
-    half = dd[k] if k == 0 else dd[k - 1] + (0.5 - fl_line[k - 1]) / (fl_line[k] - fl_line[k - 1]) * (dd[k] - dd[k - 1])
+    half = crossing(dd, fl_line, 0.5)
     return {"surface_T": float(T_line[0]), "solidus_mm": 1e3 * front_depth(depth, T_line, SOLIDUS),
             "fs05_mm": 1e3 * half, "liquidus_mm": 1e3 * front_depth(depth, T_line, LIQUIDUS),
             "depth_mm": 1e3 * d, "sigma_t_MPa": 1e-6 * sig, "line_depth_mm": 1e3 * depth, "line_T": T_line}

@@ -27,7 +27,7 @@ SCHEDULE_DT = [5.0e-5, 5.0e-5, 1.0e-4]
 DEFAULT_MESH = (0.5e-3, 2.0e-3, 1.0e-3)  # h_mold, h_liquid, h_t
 PAPER_MESH = (0.3e-3, 1.5e-3, 0.53e-3)   # 29 279 cells (the paper's 29 169)
 REFINED_MESH = (0.15e-3, 0.8e-3, 0.27e-3)  # 109 780 cells (the paper's 109 224)
-SECTION_3D = (0.5e-3, 2.0e-3, 2.0e-3)    # the 3D run's section (and its 2D twin)
+SECTION_3D = (0.5e-3, 2.0e-3, 3.0e-3)    # the 3D run's section (its 2D twin, and the sensitivities' mesh)
 
 
 def mesh(h):
@@ -61,14 +61,14 @@ RUNS = {
     "hex": (CASE_HEX, scaled(DEFAULT_MESH), 1),
     "section3d_2d": (CASE_2D, scaled(SECTION_3D), 1),
     "3d": (CASE_3D, scaled(SECTION_3D), 2),
-    "C0_15": (CASE_2D, scaled(DEFAULT_MESH) + funnel("crown", 0.015, "C0"), 1),
-    "C0_35": (CASE_2D, scaled(DEFAULT_MESH) + funnel("crown", 0.035, "C0"), 1),
-    "Lf_700": (CASE_2D, scaled(DEFAULT_MESH) + funnel("funnel_length", 0.7, "Lf"), 1),
-    "Lf_1000": (CASE_2D, scaled(DEFAULT_MESH) + funnel("funnel_length", 1.0, "Lf"), 1),
-    "taper_0.6": (CASE_2D, scaled(DEFAULT_MESH) + funnel("taper", 0.006, "taper"), 1),
-    "taper_1.4": (CASE_2D, scaled(DEFAULT_MESH) + funnel("taper", 0.014, "taper"), 1),
-    "h0_1200": (CASE_2D, scaled(DEFAULT_MESH) + ["contact[0].h0=1200.0"], 1),
-    "h0_2500": (CASE_2D, scaled(DEFAULT_MESH) + ["contact[0].h0=2500.0"], 1),
+    "C0_15": (CASE_2D, scaled(SECTION_3D) + funnel("crown", 0.015, "C0"), 1),
+    "C0_35": (CASE_2D, scaled(SECTION_3D) + funnel("crown", 0.035, "C0"), 1),
+    "Lf_700": (CASE_2D, scaled(SECTION_3D) + funnel("funnel_length", 0.7, "Lf"), 1),
+    "Lf_1000": (CASE_2D, scaled(SECTION_3D) + funnel("funnel_length", 1.0, "Lf"), 1),
+    "taper_0.6": (CASE_2D, scaled(SECTION_3D) + funnel("taper", 0.006, "taper"), 1),
+    "taper_1.4": (CASE_2D, scaled(SECTION_3D) + funnel("taper", 0.014, "taper"), 1),
+    "h0_1200": (CASE_2D, scaled(SECTION_3D) + ["contact[0].h0=1200.0"], 1),
+    "h0_2500": (CASE_2D, scaled(SECTION_3D) + ["contact[0].h0=2500.0"], 1),
 }
 
 

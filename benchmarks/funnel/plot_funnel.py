@@ -101,7 +101,7 @@ def shell_fronts(run, t, z=None):
     for i, k in enumerate(nodes):
         Tc = run.normal_profile(g, cell_T(run, T), run.X[k, :2], n[i], d, z)
         f = run.normal_profile(g, fl_cells, run.X[k, :2], n[i], d, z)
-        half = d[int(np.argmax(f >= 0.5))] if np.any(f >= 0.5) else d[-1]
+        half = fl.crossing(d, f, 0.5)
         out.append([1e3 * fl.front_depth(d, Tc, fl.SOLIDUS), 1e3 * half, 1e3 * fl.front_depth(d, Tc, fl.LIQUIDUS)])
     return np.array(out)
 
