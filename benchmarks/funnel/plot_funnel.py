@@ -74,9 +74,11 @@ def perimeter_figure(run, docs):
         axes[0].plot(p["s_mm"], p["gap_um"], label=f"{t:g} s")
         axes[1].plot(p["s_mm"], p["h"])
         fr = shell_fronts(run, t)
-        axes[2].plot(p["s_mm"], fr[:, 0], label=f"solidus {t:g} s")
-        axes[2].plot(p["s_mm"], fr[:, 2], ":", color=axes[2].lines[-1].get_color())
-    corner = p["s_mm"][np.count_nonzero(p["wide"]) - 1]
+        # Within a slice thickness of the corner the normal line crosses the other arm: no front drawn there.
+        corner = p["s_mm"][np.count_nonzero(p["wide"]) - 1]
+        far = np.abs(p["s_mm"] - corner) > 17.0
+        axes[2].plot(p["s_mm"], np.where(far, fr[:, 0], np.nan), label=f"solidus {t:g} s")
+        axes[2].plot(p["s_mm"], np.where(far, fr[:, 2], np.nan), ":", color=axes[2].lines[-1].get_color())
     for ax in axes:
         marks(ax)
         ax.axvline(corner, color="k", lw=0.6)
