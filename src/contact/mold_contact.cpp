@@ -9,6 +9,7 @@
 #include <variant>
 
 #include "meniscus/core/error.hpp"
+#include "meniscus/model/stable_step.hpp"
 
 namespace meniscus {
 namespace {
@@ -25,7 +26,7 @@ std::pair<int, int> locate_cell(const Model& m, int global) {
 
 /// Area of a facet in the reference configuration: length (2D, per unit thickness) or quad area (3D).
 double facet_area(const Mesh& mesh, const std::int32_t* fn) {
-  auto X = [&](int node, int d) { return mesh.coordinates[static_cast<std::size_t>(node) * 3 + d]; };
+  auto X = [&](int node, int d) { return node3(mesh.coordinates, node)[d]; };
   if (mesh.dim() == 2) return std::hypot(X(fn[1], 0) - X(fn[0], 0), X(fn[1], 1) - X(fn[0], 1));
   // Half the cross product of the diagonals: exact for a planar quad.
   double p[3], q[3];
@@ -37,7 +38,8 @@ double facet_area(const Mesh& mesh, const std::int32_t* fn) {
 }  // namespace
 
 MoldContact::MoldContact(const ContactConfig& c, const Mesh& mesh, const Model& model, CornerSum sum)
-    : mold_temperature_(c.mold_temperature), friction_(c.friction), penalty_scale_(c.penalty_scale),
+    : mold_temperature_(c.mold_temperature), heat_mode_(c.heat), heat_flux_(c.heat_flux),
+      heat_coefficient_(c.heat_transfer_coefficient), friction_(c.friction), penalty_scale_(c.penalty_scale),
       dim_(mesh.dim()), sum_(std::move(sum)) {
   const FacetSet* fs = mesh.find_facet_set(c.group);
   if (!fs) throw InputError(c.where.str() + ": no facet set '" + c.group + "' in the mesh for the contact");
@@ -54,7 +56,7 @@ MoldContact::MoldContact(const ContactConfig& c, const Mesh& mesh, const Model& 
   // The strand side of the mold: the centroid of the mesh nodes lies inside the mold cavity.
   std::array<double, 2> centroid{};
   for (int i = 0; i < model.num_nodes; ++i)
-    for (int d = 0; d < 2; ++d) centroid[d] += model.x[static_cast<std::size_t>(i) * 3 + d] / model.num_nodes;
+    for (int d = 0; d < 2; ++d) centroid[d] += node3(model.x, i)[d] / model.num_nodes;
   if (polyline) {
     std::vector<std::array<double, 2>> vertices;
     for (const auto& p : c.mold) vertices.push_back({p[0], p[1]});
@@ -78,7 +80,7 @@ MoldContact::MoldContact(const ContactConfig& c, const Mesh& mesh, const Model& 
     const auto [b, cell] = locate_cell(model, fs->facets_to_cells[f]);
     if (b < 0) throw InputError(c.where.str() + ": facet of '" + c.group + "' bounds no cell of the model");
     const double depth = model.blocks[b].geometry.volume[cell] / A;
-    const std::int32_t* cn = &model.blocks[b].cells_to_nodes[static_cast<std::size_t>(cell) * npe];
+    const std::int32_t* cn = model.blocks[b].nodes_of(cell);
     for (int a = 0; a < nf; ++a) {
       const int k = static_cast<int>(std::find(cn, cn + npe, fn[a]) - cn);
       facet_terms_.push_back({fn[a], b, cell, fs->facets_to_cells[f] * npe + k, A / nf / depth});
@@ -94,21 +96,25 @@ MoldContact::MoldContact(const ContactConfig& c, const Mesh& mesh, const Model& 
     }
   const std::size_t n = nodes_.size();
   stiffness_.assign(n, 0.0);
-  gap_.assign(n, 1e300);
+  gap_.assign(n, unlimited);
   pressure_.assign(n, 0.0);
   friction_force_.assign(n * 3, 0.0);
   normal_.assign(n * 2, 0.0);
   entry_time_.assign(n, 0.0);
   for (std::size_t i = 0; i < n; ++i)
-    entry_time_[i] = c.local_time.entry_time(model.x[static_cast<std::size_t>(nodes_[i]) * 3 + 2]);
+    entry_time_[i] = c.local_time.entry_time(node3(model.x, nodes_[i])[2]);
   mold_.set_time(0.0);
   update_stiffness(model);
   // Initial gaps, so that add_heat before the first add_forces sees the real interface.
-  std::vector<double> f0(model.f.size(), 0.0);
-  add_forces(model, 0.0, 0.0, f0);
-  sums_ = ContactSums{};
-  std::fill(pressure_.begin(), pressure_.end(), 0.0);
-  std::fill(friction_force_.begin(), friction_force_.end(), 0.0);
+  with_closest([&](const auto& closest) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const double* X = node3(model.x, nodes_[i]);
+      const double* u = node3(model.u, nodes_[i]);
+      const MoldPoint p = closest(X[0], X[1], u[0], u[1], depth(i, 0.0));
+      gap_[i] = p.gap;
+      normal_[i * 2] = p.normal[0], normal_[i * 2 + 1] = p.normal[1];
+    }
+  });
 }
 
 void MoldContact::sum_corners(const Model& m, std::vector<double>& nodal) {
@@ -195,7 +201,7 @@ void MoldContact::restore_mold(const std::array<double, 3>& state, double fricti
 }
 
 double MoldContact::stable_step(const Model& m) const {
-  double dt = 1e300;
+  double dt = unlimited;
   for (std::size_t i = 0; i < nodes_.size(); ++i)
     if (stiffness_[i] > 0.0) dt = std::min(dt, 2.0 * std::sqrt(m.mass[nodes_[i]] / stiffness_[i]));
   return dt;
@@ -217,8 +223,11 @@ void MoldContact::add_forces_with(const Model& m, double t, double dt, std::vect
   ContactSums s;
   s.friction_work = sums_.friction_work;
   for (std::size_t i = 0; i < nodes_.size(); ++i) {
-    const std::size_t k = static_cast<std::size_t>(nodes_[i]) * 3;
-    const MoldPoint p = closest(m.x[k], m.x[k + 1], m.u[k], m.u[k + 1], depth(i, t));
+    const double* X = node3(m.x, nodes_[i]);
+    const double* u = node3(m.u, nodes_[i]);
+    const double* v = node3(m.v, nodes_[i]);
+    double* fa = node3(f, nodes_[i]);
+    const MoldPoint p = closest(X[0], X[1], u[0], u[1], depth(i, t));
     gap_[i] = p.gap;
     normal_[i * 2] = p.normal[0], normal_[i * 2 + 1] = p.normal[1];
     double* ft = &friction_force_[i * 3];
@@ -231,7 +240,7 @@ void MoldContact::add_forces_with(const Model& m, double t, double dt, std::vect
     const double fn = -kp * p.gap;
     const double n[3] = {p.normal[0], p.normal[1], 0.0};
     // Relative tangential velocity of the node over the mold (v at n+½).
-    double vr[3] = {m.v[k] - p.velocity[0], m.v[k + 1] - p.velocity[1], dim_ == 3 ? m.v[k + 2] : 0.0};
+    double vr[3] = {v[0] - p.velocity[0], v[1] - p.velocity[1], dim_ == 3 ? v[2] : 0.0};
     const double vn = vr[0] * n[0] + vr[1] * n[1];
     for (int d = 0; d < 3; ++d) vr[d] -= vn * n[d];
     // Old tangential force rotated into the current tangent plane, then the elastic-slip predictor.
@@ -248,7 +257,7 @@ void MoldContact::add_forces_with(const Model& m, double t, double dt, std::vect
     }
     for (int d = 0; d < 3; ++d) {
       ft[d] = trial[d];
-      f[k + d] += fn * n[d] + trial[d];
+      fa[d] += fn * n[d] + trial[d];
       s.normal_force[d] += fn * n[d];
       s.friction_force[d] += trial[d];
     }
@@ -260,26 +269,71 @@ void MoldContact::add_forces_with(const Model& m, double t, double dt, std::vect
   sums_ = s;
 }
 
+double MoldContact::conductance_at(std::size_t i, double ts, double tm, double t) const {
+  return heat_mode_ == ContactHeat::coefficient ? heat_coefficient_(t) : conductance_(gap_[i], ts, tm);
+}
+
 double MoldContact::add_heat(const Model& m, double t, std::vector<double>& heat) const {
-  const double tm0 = mold_temperature_(t);
+  // The heat mode is chosen once per call, not per node. A node above the meniscus (before its local time t_in)
+  // exchanges no heat with the mold; below it the mold's tables are read at its local time t − t_in.
   double total = 0.0;
-  for (std::size_t i = 0; i < nodes_.size(); ++i) {
-    if (!active(i, t)) continue;  // above the meniscus: no mold heat flow
-    const int node = nodes_[i];
-    const double ts = m.T[node];
-    const double tm = entry_time_[i] == 0.0 ? tm0 : mold_temperature_(t - entry_time_[i]);
-    const double q = conductance_(gap_[i], ts, tm) * (tm - ts) * area_[i];
-    heat[node] += q;
-    total += q;
+  switch (heat_mode_) {
+    case ContactHeat::flux: {
+      const double q0 = heat_flux_(t);
+      for (std::size_t i = 0; i < nodes_.size(); ++i) {
+        if (!active(i, t)) continue;
+        const double q = -(entry_time_[i] == 0.0 ? q0 : heat_flux_(t - entry_time_[i])) * area_[i];
+        heat[nodes_[i]] += q;
+        total += q;
+      }
+      break;
+    }
+    case ContactHeat::coefficient: {
+      const double tm0 = mold_temperature_(t), h0 = heat_coefficient_(t);
+      for (std::size_t i = 0; i < nodes_.size(); ++i) {
+        if (!active(i, t)) continue;
+        const double te = t - entry_time_[i];
+        const double tm = entry_time_[i] == 0.0 ? tm0 : mold_temperature_(te);
+        const double h = entry_time_[i] == 0.0 ? h0 : heat_coefficient_(te);
+        const double q = h * (tm - m.T[nodes_[i]]) * area_[i];
+        heat[nodes_[i]] += q;
+        total += q;
+      }
+      break;
+    }
+    case ContactHeat::gap_law: {
+      const double tm0 = mold_temperature_(t);
+      for (std::size_t i = 0; i < nodes_.size(); ++i) {
+        if (!active(i, t)) continue;
+        const int node = nodes_[i];
+        const double ts = m.T[node];
+        const double tm = entry_time_[i] == 0.0 ? tm0 : mold_temperature_(t - entry_time_[i]);
+        const double q = conductance_(gap_[i], ts, tm) * (tm - ts) * area_[i];
+        heat[node] += q;
+        total += q;
+      }
+      break;
+    }
   }
   return total;
 }
 
-std::vector<double> MoldContact::heat_transfer_coefficients(const Model& m, double t) const {
-  std::vector<double> h(nodes_.size(), 0.0);
-  for (std::size_t i = 0; i < nodes_.size(); ++i)
-    if (active(i, t)) h[i] = conductance_(gap_[i], m.T[nodes_[i]], mold_temperature_(t - entry_time_[i]));
-  return h;
+void MoldContact::surface_heat(const Model& m, double t, std::vector<double>& flux,
+                               std::vector<double>& conductance) const {
+  flux.assign(nodes_.size(), 0.0);
+  conductance.assign(nodes_.size(), 0.0);
+  for (std::size_t i = 0; i < nodes_.size(); ++i) {
+    if (!active(i, t)) continue;  // above the meniscus: no mold heat flow
+    const double te = t - entry_time_[i];
+    if (heat_mode_ == ContactHeat::flux) {
+      flux[i] = heat_flux_(te);
+      conductance[i] = 0.0;  // no mold temperature: a prescribed flux has no conductance
+      continue;
+    }
+    const double ts = m.T[nodes_[i]], tm = mold_temperature_(te);
+    conductance[i] = conductance_at(i, ts, tm, te);
+    flux[i] = conductance[i] * (ts - tm);
+  }
 }
 
 void mold_reference_velocity(const std::vector<MoldContact>& contacts, const Model& m, double t,
@@ -287,20 +341,22 @@ void mold_reference_velocity(const std::vector<MoldContact>& contacts, const Mod
   v.assign(static_cast<std::size_t>(m.num_nodes) * 3, 0.0);
   if (contacts.empty()) return;
   for (int i = 0; i < m.num_nodes; ++i) {
-    const std::size_t k = static_cast<std::size_t>(i) * 3;
-    double nearest = 1e300;
+    const double* X = node3(m.x, i);
+    const double* u = node3(m.u, i);
+    double* vi = node3(v, i);
+    double nearest = unlimited;
     for (const MoldContact& c : contacts) {
-      const MoldPoint p = c.mold_at(m.x[k], m.x[k + 1], m.u[k], m.u[k + 1], m.x[k + 2], t);
-      if (std::abs(p.gap) < nearest) nearest = std::abs(p.gap), v[k] = p.velocity[0], v[k + 1] = p.velocity[1];
+      const MoldPoint p = c.mold_at(X[0], X[1], u[0], u[1], X[2], t);
+      if (std::abs(p.gap) < nearest) nearest = std::abs(p.gap), vi[0] = p.velocity[0], vi[1] = p.velocity[1];
     }
   }
 }
 
-std::vector<MoldContact> make_mold_contacts(const Deck& deck, const Mesh& mesh, const Model& model,
-                                            const CornerSum& sum) {
+std::vector<MoldContact> make_mold_contacts(const std::vector<ContactConfig>& contacts, const Mesh& mesh,
+                                            const Model& model, const CornerSum& sum) {
   std::vector<MoldContact> out;
-  out.reserve(deck.contacts.size());
-  for (const ContactConfig& c : deck.contacts) out.emplace_back(c, mesh, model, sum);
+  out.reserve(contacts.size());
+  for (const ContactConfig& c : contacts) out.emplace_back(c, mesh, model, sum);
   return out;
 }
 

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 namespace meniscus::contact_detail {
 
@@ -24,7 +25,7 @@ template <class Vertex>
 PolylineFoot closest_on_polyline(int count, const Vertex& vertex, double sign, double X, double Y, double ux,
                                  double uy) {
   const double x = X + ux, y = Y + uy;
-  double best_d2 = 1e300, best_s = 0.0;
+  double best_d2 = std::numeric_limits<double>::infinity(), best_s = 0.0;
   int best = -1;
   for (int i = 0; i + 1 < count; ++i) {
     const std::array<double, 2> a = vertex(i), b = vertex(i + 1);

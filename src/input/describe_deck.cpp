@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// describe_deck: the resolved deck echoed as TOML at run start, every default and generated table included.
+// describe_deck: the resolved deck as TOML, every default and generated table included (DIR/deck.resolved.toml).
 //
 // The echo is itself a valid deck (the generated enthalpy, liquid fraction and thermal strain tables appear as
 // the explicit alternatives `enthalpy` and `thermal_strain`), so a run can be reproduced from its log; the
@@ -7,8 +7,12 @@
 // is lost. Units come from the schema, as comments.
 #include <fmt/format.h>
 
+#include <array>
 #include <cctype>
+#include <filesystem>
 #include <string>
+#include <type_traits>
+#include <variant>
 
 #include "meniscus/input/deck_schema.hpp"
 #include "meniscus/input/parse_deck.hpp"
@@ -104,6 +108,11 @@ void write_material(Writer& w, const MaterialConfig& m) {
     return;
   }
   w.line("carbon", num(m.steel.carbon), "material.*.carbon");
+  w.line("manganese", num(m.steel.manganese), "material.*.manganese");
+  w.line("silicon", num(m.steel.silicon), "material.*.silicon");
+  w.line("phosphorus", num(m.steel.phosphorus), "material.*.phosphorus");
+  w.line("sulfur", num(m.steel.sulfur), "material.*.sulfur");
+  w.line("cooling_rate", num(m.steel.cooling_rate), "material.*.cooling_rate");
   w.line("liquid_yield_stress", num(m.steel.liquid_yield_stress), "material.*.liquid_yield_stress");
   w.line("ferrite_switch", num(m.steel.ferrite_switch), "material.*.ferrite_switch");
   tab("ferrite_fraction", m.steel.ferrite_fraction);
@@ -113,14 +122,98 @@ void write_material(Writer& w, const MaterialConfig& m) {
     w.comment("reference_temperature: the solidus");
 }
 
+std::string point(const std::array<double, 3>& p) { return list({p[0], p[1], p[2]}); }
+
+std::string points(const std::vector<std::array<double, 3>>& v) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < v.size(); ++i) s += fmt::format("{}[{}, {}]", i ? ", " : "", num(v[i][0]), num(v[i][1]));
+  return s + "]";
+}
+
+void write_contact(Writer& w, const ContactConfig& c) {
+  w.header("[[contact]]");
+  w.line("group", str(c.group), "contact[].group");
+  const bool polyline = std::holds_alternative<std::monostate>(c.profile);
+  if (polyline) {
+    w.line("mold", points(c.mold), "contact[].mold");
+    if (c.adjust)
+      w.comment("the mold above is the adjusted one (moved out to touch the strand); adjust = true found it");
+    w.line("velocity_x", table(c.velocity_x, "t"), "contact[].velocity_x");
+    w.line("velocity_y", table(c.velocity_y, "t"), "contact[].velocity_y");
+    w.line("taper", num(c.taper), "contact[].taper");
+    w.line("taper_center", point(c.taper_center), "contact[].taper_center");
+  } else {
+    w.line("meniscus_level", num(c.meniscus_level), "contact[].meniscus_level");
+    if (c.local_time.active) w.line("leading_edge", num(c.local_time.leading_edge), "contact[].leading_edge");
+  }
+  w.line("casting_speed", num(c.casting_speed), "contact[].casting_speed");
+  w.line("friction", num(c.friction), "contact[].friction");
+  w.line("penalty_scale", num(c.penalty_scale), "contact[].penalty_scale");
+  const char* heat = c.heat == ContactHeat::flux ? "flux" : c.heat == ContactHeat::coefficient ? "coefficient" : "gap";
+  w.line("heat_transfer", str(heat), "contact[].heat_transfer");
+  if (c.heat != ContactHeat::flux) w.line("mold_temperature", table(c.mold_temperature, "t"), "contact[].mold_temperature");
+  if (c.heat == ContactHeat::flux) w.line("heat_flux", table(c.heat_flux, "t"), "contact[].heat_flux");
+  if (c.heat == ContactHeat::coefficient)
+    w.line("heat_transfer_coefficient", table(c.heat_transfer_coefficient, "t"), "contact[].heat_transfer_coefficient");
+  if (c.heat == ContactHeat::gap_law) {
+    w.line("critical_gap", num(c.critical_gap), "contact[].critical_gap");
+    if (!c.gas_conductivity.empty())
+      w.line("gas_conductivity", table(c.gas_conductivity, "T"), "contact[].gas_conductivity");
+    else
+      w.comment("gas_conductivity: air at 1 atm (the default)");
+    if (c.contact_conductance > 0.0)
+      w.line("h0", num(c.contact_conductance), "contact[].h0");
+    else
+      w.line("contact_resistance", num(c.contact_resistance), "contact[].contact_resistance");
+    w.line("strand_emissivity", num(c.strand_emissivity), "contact[].strand_emissivity");
+    w.line("mold_emissivity", num(c.mold_emissivity), "contact[].mold_emissivity");
+  }
+  // The section's sub-tables close the contact (a TOML table header ends the [[contact]] keys).
+  std::visit(
+      [&](const auto& form) {
+        using Form = std::decay_t<decltype(form)>;
+        if constexpr (std::is_same_v<Form, FunnelMold>) {
+          w.header("[contact.funnel]");
+          w.line("half_width", num(form.half_width), "contact[].funnel.half_width");
+          w.line("narrow_face_thickness", num(form.narrow_face_thickness), "contact[].funnel.narrow_face_thickness");
+          w.line("crown", num(form.crown), "contact[].funnel.crown");
+          w.line("funnel_length", num(form.funnel_length), "contact[].funnel.funnel_length");
+          w.line("inner_flat", num(form.inner_flat), "contact[].funnel.inner_flat");
+          w.line("inflection", num(form.inflection), "contact[].funnel.inflection");
+          w.line("outer_flat", num(form.outer_flat), "contact[].funnel.outer_flat");
+          w.line("taper", num(form.taper), "contact[].funnel.taper");
+        } else if constexpr (std::is_same_v<Form, RectangleMold>) {
+          w.header("[contact.rectangle]");
+          w.line("half_width_x", num(form.half_width_x), "contact[].rectangle.half_width_x");
+          w.line("half_width_y", num(form.half_width_y), "contact[].rectangle.half_width_y");
+          w.line("corner_radius", num(form.corner_radius), "contact[].rectangle.corner_radius");
+          w.line("taper", num(form.taper), "contact[].rectangle.taper");
+        } else if constexpr (std::is_same_v<Form, ProfileMold>) {
+          for (std::size_t k = 0; k < form.depths.size(); ++k) {
+            w.header("[[contact.profile]]");
+            w.line("depth", num(form.depths[k]), "contact[].profile[].depth");
+            std::vector<std::array<double, 3>> p;
+            for (const auto& q : form.points[k]) p.push_back({q[0], q[1], 0.0});
+            w.line("points", points(p), "contact[].profile[].points");
+          }
+        }
+      },
+      c.profile);
+}
+
 }  // namespace
 
-std::string describe_deck(const Deck& deck) {
+std::string describe_deck(const Deck& deck, const std::filesystem::path& written_to) {
   Writer w;
   w.comment(fmt::format("Resolved deck {} (every default and generated table included)", deck.file.string()));
 
   w.header("[mesh]");
-  w.line("file", str(deck.mesh.file.string()), "mesh.file");
+  // A relative mesh path is relative to the folder the text is written to (the deck's rule).
+  std::filesystem::path mesh_file = deck.mesh.file;
+  if (!written_to.empty())
+    mesh_file = std::filesystem::absolute(mesh_file).lexically_normal().lexically_relative(
+        std::filesystem::absolute(written_to).lexically_normal());
+  w.line("file", str(mesh_file.string()), "mesh.file");
   w.line("scale", num(deck.mesh.scale), "mesh.scale");
   if (!deck.mesh.parameters.empty()) {
     std::string p = "{ ";
@@ -181,7 +274,13 @@ std::string describe_deck(const Deck& deck) {
                        bc.kind == MechanicalBcKind::displacement ? "m vs s"
                        : bc.kind == MechanicalBcKind::velocity   ? "m/s vs s"
                                                                  : "Pa vs s");
+    if (bc.local_time.active) {
+      w.line("casting_speed", num(bc.local_time.casting_speed), "mechanical_bc[].casting_speed");
+      w.line("leading_edge", num(bc.local_time.leading_edge), "mechanical_bc[].leading_edge");
+    }
   }
+
+  for (const auto& c : deck.contacts) write_contact(w, c);
 
   const TimeControl& t = deck.time;
   w.header("[time]");
@@ -194,6 +293,7 @@ std::string describe_deck(const Deck& deck) {
   w.line("thermal_subcycling", t.thermal_subcycling ? "true" : "false", "time.thermal_subcycling");
   w.line("bulk_viscosity", num(t.bulk_viscosity), "time.bulk_viscosity");
   w.line("energy_ratio_warning", num(t.energy_ratio_warning), "time.energy_ratio_warning");
+  w.line("reference_motion", str(t.mold_reference_motion ? "mold" : "rest"), "time.reference_motion");
   w.line("checkpoint_every", num(t.checkpoint_every), "time.checkpoint_every");
   w.line("progress_interval", num(t.progress_interval), "time.progress_interval");
 

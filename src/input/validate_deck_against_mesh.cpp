@@ -6,16 +6,15 @@
 //   thermal flux / convection, mechanical pressure → a facet set (boundary of the mesh dimension − 1)
 //   thermal temperature, fixed / displacement / velocity / tie / symmetry → any node set (facet sets are node sets
 //   too); a symmetry group must also be planar with the given normal
-// and the options that only make sense in one dimension: `plane` and no z component on 2D meshes.
+// and the options that only make sense in one dimension: `plane` and no z component on 2D meshes; local time
+// (`leading_edge`) only on 3D meshes, with every node reaching the meniscus at t ≥ 0. Where each mold starts
+// against the strand is checked in mold_placement.hpp.
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
 #include <string>
-#include <type_traits>
-#include <variant>
 
-#include "meniscus/contact/mold_surface.hpp"
 #include "meniscus/core/error.hpp"
 #include "meniscus/input/parse_deck.hpp"
 
@@ -83,6 +82,29 @@ void require_planar(const Mesh& mesh, const MechanicalBc& bc, const SourceRef& w
                             mesh.node_source_ids.empty() ? hi_node : mesh.node_source_ids[hi_node], hi - lo));
 }
 
+/// A tie sets one acceleration for all its nodes after the mirror planes are projected out (mechanics/
+/// nodal_update.hpp), which would undo a plane that is not a coordinate plane at a node that has both.
+void refuse_ties_on_skew_planes(const Deck& deck, const Mesh& mesh) {
+  for (const MechanicalBc& tie : deck.mechanical_bcs) {
+    if (tie.kind != MechanicalBcKind::tie) continue;
+    const NodeSet* tn = mesh.find_node_set(tie.group);
+    for (const MechanicalBc& sym : deck.mechanical_bcs) {
+      if (sym.kind != MechanicalBcKind::symmetry) continue;
+      bool coordinate_plane = false;
+      for (int d = 0; d < 3; ++d) coordinate_plane = coordinate_plane || std::abs(sym.normal[d]) == 1.0;
+      if (coordinate_plane) continue;
+      const NodeSet* sn = mesh.find_node_set(sym.group);
+      for (int node : tn->nodes)
+        if (std::binary_search(sn->nodes.begin(), sn->nodes.end(), node))
+          fail(tie.where, fmt::format("the tie on '{}' holds node {}, which also lies on the skew symmetry plane "
+                                      "'{}' ({}); a tie cannot keep a plane that is not a coordinate plane: fix "
+                                      "that node, or tie another group",
+                                      tie.group, mesh.node_source_ids.empty() ? node : mesh.node_source_ids[node],
+                                      sym.group, sym.normal_where.str()));
+    }
+  }
+}
+
 /// The same place, another key of the same table: `block[0].group` → `block[0].plane`.
 SourceRef sibling(SourceRef where, std::string_view key) {
   const auto dot = where.key.rfind('.');
@@ -101,50 +123,6 @@ void require_local_time(const Mesh& mesh, const LocalTime& lt, const std::string
       fail(where, fmt::format("node {} of '{}' lies below the leading edge (z = {} m > {} m): every node must "
                               "reach the meniscus at t ≥ 0", mesh.node_source_ids.empty() ? node : mesh.node_source_ids[node],
                               group, z, lt.leading_edge));
-  }
-}
-
-/// The mold at t = 0 (each node at the depth where it meets the mold) must not cut into the strand: a mold that
-/// starts inside it would fire the penalty springs at once. Tolerance 1 nm (round-off of a mesh drawn on it).
-void require_mold_outside_strand(const Mesh& mesh, const ContactConfig& c) {
-  const NodeSet* ns = mesh.find_node_set(c.group);
-  if (!ns) return;
-  const bool polyline = std::holds_alternative<std::monostate>(c.profile);
-  SourceRef where = polyline ? sibling(c.where, "mold") : c.profile_where;
-  if (c.local_time.active) require_local_time(mesh, c.local_time, c.group, sibling(c.where, "leading_edge"));
-  std::array<double, 2> centroid{};
-  const int n = mesh.num_nodes();
-  for (int i = 0; i < n; ++i)
-    for (int d = 0; d < 2; ++d) centroid[d] += mesh.coordinates[static_cast<std::size_t>(i) * 3 + d] / n;
-  MoldSurface line;
-  if (polyline) {
-    std::vector<std::array<double, 2>> v;
-    for (const auto& p : c.mold) v.push_back({p[0], p[1]});
-    line = MoldSurface(std::move(v), c.velocity_x, c.velocity_y, c.taper, c.casting_speed,
-                       {c.taper_center[0], c.taper_center[1]}, centroid);
-  }
-  const double side = std::holds_alternative<ProfileMold>(c.profile) ? profile_side(std::get<ProfileMold>(c.profile), centroid) : 1.0;
-  const double z = c.meniscus_level;
-  double worst = 0.0;
-  int worst_node = -1;
-  for (int node : ns->nodes) {
-    const double* x = &mesh.coordinates[static_cast<std::size_t>(node) * 3];
-    const double g = std::visit(
-        [&](const auto& form) {
-          using Form = std::decay_t<decltype(form)>;
-          if constexpr (std::is_same_v<Form, std::monostate>) return line.closest(x[0], x[1]).gap;
-          else if constexpr (std::is_same_v<Form, ProfileMold>) return mold_point(form, x[0], x[1], 0, 0, z, c.casting_speed, side).gap;
-          else return mold_point(form, x[0], x[1], 0, 0, z, c.casting_speed).gap;
-        },
-        c.profile);
-    if (g < worst) worst = g, worst_node = node;
-  }
-  if (worst < -1e-9) {
-    const double* x = &mesh.coordinates[static_cast<std::size_t>(worst_node) * 3];
-    fail(where, fmt::format("the mold starts inside the strand: at depth Z = {} m it cuts {:.4g} m into node {} of "
-                            "'{}' at ({:.6g}, {:.6g}, {:.6g}) m; a mold must start on or outside the strand surface",
-                            z, -worst, mesh.node_source_ids.empty() ? worst_node : mesh.node_source_ids[worst_node],
-                            c.group, x[0], x[1], x[2]));
   }
 }
 
@@ -181,9 +159,10 @@ void validate_deck_against_mesh(const Deck& deck, const Mesh& mesh) {
     if (bc.components[2] && mesh.dim() == 2)
       fail(sibling(bc.where, "components"), "component z on a 2D mesh (only x and y exist)");
   }
+  refuse_ties_on_skew_planes(deck, mesh);
   for (const auto& c : deck.contacts) {
     require_facets(mesh, c.where, c.group, "a mold contact");
-    require_mold_outside_strand(mesh, c);
+    if (c.local_time.active) require_local_time(mesh, c.local_time, c.group, sibling(c.where, "leading_edge"));
   }
   for (const auto& bc : deck.mechanical_bcs)
     if (bc.local_time.active) require_local_time(mesh, bc.local_time, bc.group, sibling(bc.where, "leading_edge"));

@@ -9,12 +9,13 @@
 
 #include "meniscus/core/error.hpp"
 #include "meniscus/parallel/distribution.hpp"
+#include "meniscus/solver/checkpoint_identity.hpp"
 #include "meniscus/solver/simulation.hpp"
 
 namespace meniscus {
 namespace {
 
-constexpr char magic[8] = {'M', 'N', 'S', 'C', 'K', 'P', 'T', '4'};
+constexpr char magic[8] = {'M', 'N', 'S', 'C', 'K', 'P', 'T', '5'};
 constexpr int node_row = 15;  // u v a f (3 each), mass, T, H
 constexpr int cell_row = 10;  // stress (6), λ, μ, scaled density, liquid
 
@@ -124,17 +125,19 @@ void Simulation::write_checkpoint(const std::filesystem::path& file) const {
   if (comm_.is_root()) {
     try {
       const Scalars sc{time_, dt_prev_, dt_nominal_, steps_, steps_since_scaling_, thermal_substeps_, enthalpy0_,
-                       ke_checkpoint_, added_mass_ratio_, initial_limit_, mech_limit_.dt, thermal_limit_.dt, sums_.gps_force,
-                       sums_.gps_stiffness, energy_, m.out_of_plane};
+                       ke_checkpoint_, energy_.added_mass_ratio, initial_limit_, mech_limit_.dt, thermal_limit_.dt,
+                       totals_.out_of_plane_force, totals_.out_of_plane_stiffness, energy_, m.out_of_plane};
       const std::filesystem::path tmp = file.string() + ".tmp";
       {
         std::ofstream os(tmp, std::ios::binary);
         if (!os) throw InputError("cannot write checkpoint " + tmp.string());
         os.write(magic, sizeof magic);
+        const std::string identity = checkpoint_identity(deck_, mesh_, run_id_).serialize();
+        put_bytes(os, std::vector<char>(identity.begin(), identity.end()));
         put(os, sc);
-        const std::uint64_t nt = tie_force_.size();
+        const std::uint64_t nt = totals_.tie_force.size();
         put(os, nt);
-        for (std::size_t k = 0; k < nt; ++k) put(os, tie_force_[k]), put(os, tie_mass_[k]);
+        for (std::size_t k = 0; k < nt; ++k) put(os, totals_.tie_force[k]), put(os, masses_.tie_mass[k]);
         put_bytes(os, nodes);
         for (std::size_t b = 0; b < cells.size(); ++b) put_bytes(os, cells[b]), put_bytes(os, states[b]);
         const std::uint64_t nc = contacts_.size();
@@ -160,23 +163,33 @@ void Simulation::read_checkpoint(const std::filesystem::path& file) {
   if (head[7] != magic[7])
     throw InputError(file.string() + ": checkpoint format " + std::string(1, head[7]) + " of another Meniscus version (this one reads format " +
                      std::string(1, magic[7]) + "); rerun from the start or restart with that version");
+  // The mesh and the model part of the deck must be those the checkpoint was written with (checkpoint_identity.hpp).
+  std::uint64_t identity_size = 0;
+  in.get(identity_size);
+  if (identity_size > (1u << 30)) throw InputError(file.string() + ": not a Meniscus checkpoint (corrupt header)");
+  const std::vector<char> identity_text = in.bytes_of(identity_size);
+  const CheckpointIdentity saved = CheckpointIdentity::parse(std::string(identity_text.begin(), identity_text.end()));
+  const std::string mismatch = describe_mismatch(saved, checkpoint_identity(deck_, mesh_, saved.run_id));
+  if (!mismatch.empty()) throw InputError(file.string() + ": does not match this run: " + mismatch);
+  run_id_ = saved.run_id;
   Model& m = model_;
   Scalars sc;
   in.get(sc);
   time_ = sc.time, dt_prev_ = sc.dt_prev, dt_nominal_ = sc.dt_nominal, steps_ = sc.steps;
   steps_since_scaling_ = sc.steps_since_scaling, thermal_substeps_ = sc.thermal_substeps;
-  enthalpy0_ = sc.enthalpy0, ke_checkpoint_ = sc.ke_checkpoint, added_mass_ratio_ = sc.added_mass_ratio;
+  enthalpy0_ = sc.enthalpy0, ke_checkpoint_ = sc.ke_checkpoint;
   initial_limit_ = sc.initial_limit;
   mech_limit_.dt = sc.mech_dt, thermal_limit_.dt = sc.thermal_dt;
-  sums_.gps_force = sc.gps_force, sums_.gps_stiffness = sc.gps_stiffness;
+  totals_.out_of_plane_force = sc.gps_force, totals_.out_of_plane_stiffness = sc.gps_stiffness;
   energy_ = sc.energy;
+  energy_.added_mass_ratio = sc.added_mass_ratio;
   m.out_of_plane = sc.out_of_plane;
   std::uint64_t nt = 0;
   in.get(nt);
   if (nt != m.ties.size()) throw InputError(file.string() + ": checkpoint does not match this deck (ties)");
-  tie_force_.resize(nt);
-  tie_mass_.resize(nt);
-  for (std::size_t k = 0; k < nt; ++k) in.get(tie_force_[k]), in.get(tie_mass_[k]);
+  totals_.tie_force.resize(nt);
+  masses_.tie_mass.resize(nt);
+  for (std::size_t k = 0; k < nt; ++k) in.get(totals_.tie_force[k]), in.get(masses_.tie_mass[k]);
   const std::vector<char> nodes = in.bytes(static_cast<std::uint64_t>(mesh_.num_nodes()) * node_row * 8);
   for (int i = 0; i < m.num_nodes; ++i) {
     double r[node_row];

@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "meniscus/core/structured_mesh.hpp"
+#include "meniscus/mesh/structured_mesh.hpp"
 #include "meniscus/input/parse_deck.hpp"
 #include "meniscus/solver/simulation.hpp"
 #include "support/test_decks.hpp"

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "meniscus/core/error.hpp"
+#include "meniscus/input/mold_placement.hpp"
 #include "meniscus/input/parse_deck.hpp"
 #include "meniscus/mesh/gmsh_reader.hpp"
 
@@ -44,10 +45,11 @@ TEST(DeckWithMesh, MoldStartingInsideTheStrandIsRefused) {
   // The funnel of cases/funnel_2d.toml with 1 mm less crown than its mesh was drawn for (a coarse mesh: the check
   // reads only the surface).
   const fs::path file = deck_path("mesh_bad/funnel_starts_inside_strand.toml");
-  const Deck d = parse_deck(file);
+  Deck d = parse_deck(file);
   const Mesh m = mesh_of(d);
   try {
     validate_deck_against_mesh(d, m);
+    check_mold_placement(d, m);
     ADD_FAILURE() << "accepted";
   } catch (const InputError& e) {
     const std::string msg = e.what();
@@ -55,8 +57,10 @@ TEST(DeckWithMesh, MoldStartingInsideTheStrandIsRefused) {
     EXPECT_EQ(msg.substr(file.string().size(), expected_fragment(file).size()), expected_fragment(file)) << msg;
   }
   // The same deck with the mesh's crown passes.
-  const Deck good = parse_deck(file, {"contact[0].funnel.crown=0.025"});
-  EXPECT_NO_THROW(validate_deck_against_mesh(good, mesh_of(good)));
+  Deck good = parse_deck(file, {"contact[0].funnel.crown=0.025"});
+  const Mesh gm = mesh_of(good);
+  EXPECT_NO_THROW(validate_deck_against_mesh(good, gm));
+  EXPECT_NO_THROW(check_mold_placement(good, gm));
 }
 
 TEST(DeckWithMesh, GroupErrorsAgainstTheRealMesh) {
@@ -74,5 +78,21 @@ TEST(DeckWithMesh, GroupErrorsAgainstTheRealMesh) {
       EXPECT_EQ(msg.substr(0, file.string().size()), file.string());
       EXPECT_EQ(msg.substr(file.string().size(), expected_fragment(file).size()), expected_fragment(file)) << msg;
     }
+  }
+}
+
+TEST(DeckWithMesh, ATieOnASkewSymmetryPlaneIsRefused) {
+  const fs::path file = deck_path("mesh_bad/tie_on_skew_plane.toml");
+  Deck d = parse_deck(file);
+  const Mesh m = mesh_of(d);
+  try {
+    validate_deck_against_mesh(d, m);
+    check_mold_placement(d, m);
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    EXPECT_EQ(msg.substr(0, file.string().size()), file.string());
+    EXPECT_EQ(msg.substr(file.string().size(), expected_fragment(file).size()), expected_fragment(file)) << msg;
+    EXPECT_NE(msg.find("skew symmetry plane 'sym_2'"), std::string::npos) << msg;
   }
 }

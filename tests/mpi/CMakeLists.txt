@@ -16,6 +16,7 @@ meniscus_rank_test(mpi_rank_invariance_weiner_boley_3d ${PROJECT_SOURCE_DIR}/cas
 # The billet octant with mold contact, friction, gap heat and the skew mirror plane.
 meniscus_rank_test(mpi_rank_invariance_billet ${PROJECT_SOURCE_DIR}/cases/billet.toml
                    --set time.end=0.1 --set "output.times=[0.05,0.1]")
+set_property(TEST mpi_rank_invariance_billet PROPERTY ENVIRONMENT RANK_CONTINUE=1)
 
 # The 3D funnel piece: depth-dependent mold, local time, the mold-carried reference motion (a coarse mesh).
 meniscus_rank_test(mpi_rank_invariance_funnel_3d ${PROJECT_SOURCE_DIR}/cases/funnel_3d.toml

@@ -10,7 +10,7 @@
 #include <algorithm>
 
 #include "meniscus/core/table.hpp"
-#include "meniscus/input/deck.hpp"
+#include "meniscus/material/material_config.hpp"
 #include "meniscus/material/elastic_trial.hpp"
 #include "meniscus/material/material_point.hpp"
 
@@ -36,6 +36,10 @@ struct ElasticPlastic {
   /// element loop from overlapping neighbouring cells and returned its 80-byte response through memory.
   static PointResponse update(const Params& p, const State& old, const PointInput& in, State& next);
   static void make_stress_free(const Params& p, const Voigt6& strain, double temperature, State& s);
+  /// Consistent tangent of the update that took `old` to `next` under `in` with response `r` (tangent.hpp):
+  /// elastic, or 2μθ(I_dev − n⊗n) + K 1⊗1 with θ = σ_Y/σ̄* after a return. Implicit path only.
+  static void tangent(const Params& p, const State& old, const PointInput& in, const State& next,
+                      const PointResponse& r, Tangent6& d);
   static double equivalent_plastic_strain(const State& s) { return s.equivalent_plastic_strain; }
   static int active_law(const State& s) { return static_cast<int>(s.law); }
 };
@@ -69,5 +73,7 @@ inline PointResponse ElasticPlastic::update(const Params& p, const State& old, c
   r.dissipation = yield * dlambda;  // σ:Δε_p = ratio s*:flow s* = σ_Y Δλ
   return r;
 }
+
+static_assert(MaterialLaw<ElasticPlastic>);
 
 }  // namespace meniscus
