@@ -34,6 +34,14 @@ std::vector<ShortRun> shipped_cases() {
       {"weiner_boley_3d", "cases/weiner_boley_3d.toml", {"time.end=0.25"}, {0.1, 0.25}},
       {"solidifying_slab_steel", "cases/solidifying_slab_steel.toml", {"time.end=4.0"}, {3.0, 4.0}},
       {"billet", "cases/billet.toml", {"time.end=0.1"}, {0.05, 0.1}},
+      // The funnel cases on their shipped meshes (2D) and on a coarse 3D piece: depth-dependent mold, the
+      // mold-carried reference motion, local time.
+      {"funnel_2d", "cases/funnel_2d.toml", {"time.end=0.01"}, {0.005, 0.01}},
+      {"funnel_2d_hex", "cases/funnel_2d_hex.toml", {"time.end=0.01"}, {0.005, 0.01}},
+      {"funnel_3d", "cases/funnel_3d.toml",
+       {"mesh.parameters.h_t=0.01", "mesh.parameters.h_mold=2e-3", "mesh.parameters.h_liquid=5e-3",
+        "mesh.parameters.nz=5", "time.end=0.02"},
+       {0.01, 0.02}},
   };
 }
 
