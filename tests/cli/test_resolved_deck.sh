@@ -54,8 +54,8 @@ done
 diff <(tail -n +2 A/deck.resolved.toml) <(tail -n +2 A2/deck.resolved.toml) >resolved.diff ||
   fail "the resolved deck of the rerun differs: $(head -c 400 resolved.diff)"
 
-# The billet deck: a steel grade, a ferrostatic load (resolved as a pressure table), a 93-vertex tapered mold,
-# a skew mirror plane and two probes; 0.02 s of it, rerun from its resolved deck.
+# The billet deck: a steel grade, a ferrostatic load (resolved as a pressure table), a tapered rounded-rectangle
+# mold with h0, a skew mirror plane and two probes; 0.02 s of it, rerun from its resolved deck.
 "$MENISCUS" run "$SRC/cases/billet.toml" -q --set time.end=0.02 --set output.interval=0.01 -o P >P.out 2>P.err
 expect_rc 0 $? "run billet to 0.02 s"
 (cd / && "$MENISCUS" run "$WORK/P/deck.resolved.toml" -q -o "$WORK/P2") >P2.out 2>P2.err
@@ -65,6 +65,19 @@ for t in $(times_of P); do
   "$H5_STEPS" same-at P/results.h5 P2/results.h5 "$t" || fail "the billet and its resolved deck differ at t = $t s"
 done
 cmp -s P/probes/face_fronts.csv P2/probes/face_fronts.csv || fail "the billet's face fronts differ in P2"
+
+# The 3D funnel piece on a coarse mesh: a funnel section, local time in the contact and in the ferrostatic load
+# (resolved as a pressure with casting_speed and leading_edge), the mold-carried reference motion.
+"$MENISCUS" run "$SRC/cases/funnel_3d.toml" -q --set mesh.parameters.h_t=0.01 --set mesh.parameters.h_mold=2e-3 \
+  --set mesh.parameters.h_liquid=5e-3 --set mesh.parameters.nz=5 --set time.end=0.004 --set "output.times=[0.002,0.004]" \
+  --set output.interval=0 -o F >F.out 2>F.err
+expect_rc 0 $? "run the coarse funnel_3d to 0.004 s"
+(cd / && "$MENISCUS" run "$WORK/F/deck.resolved.toml" -q -o "$WORK/F2") >F2.out 2>F2.err
+expect_rc 0 $? "run F/deck.resolved.toml"
+[[ $(times_of F) == "$(times_of F2)" && -n $(times_of F) ]] || fail "funnel output times: F '$(times_of F)', F2 '$(times_of F2)'"
+for t in $(times_of F); do
+  "$H5_STEPS" same-at F/results.h5 F2/results.h5 "$t" || fail "funnel_3d and its resolved deck differ at t = $t s"
+done
 
 "$MENISCUS" check "$SRC/cases/billet.toml" --set time.end=3 >billet.out 2>billet.err
 expect_rc 0 $? "check cases/billet.toml --set time.end=3"
