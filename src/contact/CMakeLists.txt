@@ -3,6 +3,7 @@
 # starts outside the strand.
 add_library(meniscus_contact STATIC
   gap_conductance.cpp
+  implicit_contact.cpp
   mold_profile.cpp
   mold_surface.cpp
   mold_contact.cpp)

@@ -36,4 +36,26 @@ double GapConductance::operator()(double gap, double ts, double tm) const {
   return 1.0 / (d / k + contact_resistance) + hr;
 }
 
+double GapConductance::strand_slope(double gap, double ts, double tm) const {
+  constexpr double sigma = 5.670374e-8;
+  const double mean = 0.5 * (ts + tm);
+  const double k = gas_conductivity(mean), dk = 0.5 * gas_conductivity.slope(mean);
+  const double a = ts + 273.15, b = tm + 273.15;
+  const double e = 1.0 / strand_emissivity + 1.0 / mold_emissivity - 1.0;
+  const double dhr = sigma * (2.0 * a * (a + b) + a * a + b * b) / e;  // ∂h_rad/∂T_s
+  if (contact_conductance > 0.0) {
+    // h0 for d ≤ d0; above, 1/D + h_rad with D = (d − d0)/k + 1/(h0 − h_rad).
+    if (gap <= critical_gap) return 0.0;
+    const double hc = contact_conductance - radiation_coefficient(ts, tm, strand_emissivity, mold_emissivity);
+    if (!(hc > 0.0)) return dhr;
+    const double x = gap - critical_gap;
+    const double D = x / k + 1.0 / hc;
+    const double dD = -x * dk / (k * k) + dhr / (hc * hc);
+    return -dD / (D * D) + dhr;
+  }
+  const double d = std::max(gap, critical_gap);
+  const double r = d / k + contact_resistance;
+  return d * dk / (k * k * r * r) + dhr;
+}
+
 }  // namespace meniscus

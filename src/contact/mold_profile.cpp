@@ -193,6 +193,7 @@ MoldPoint mold_point(const ProfileMold& m, double X, double Y, double ux, double
   MoldPoint out;
   out.gap = foot.gap;
   out.normal = foot.normal;
+  out.curvature = foot.curvature;
   // Vertex velocities V_c (P^{k+1} − P^k) ∂w/∂Z, interpolated along the closest segment.
   const std::size_t i = static_cast<std::size_t>(foot.segment);
   for (int d = 0; d < 2; ++d) {

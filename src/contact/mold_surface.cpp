@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 
 #include "polyline.hpp"
@@ -69,6 +68,7 @@ MoldPoint MoldSurface::closest(double X, double Y, double ux, double uy) const {
   MoldPoint p;
   p.gap = foot.gap;
   p.normal = foot.normal;
+  p.curvature = foot.curvature;
   // Velocity of the material point of the mold at (cx, cy): taper shrink rate plus translation.
   const double shrink = 1.0 - rate_ * time_;
   const double k = shrink != 0.0 ? -rate_ / shrink : 0.0;

@@ -16,6 +16,7 @@ struct PolylineFoot {
   std::array<double, 2> normal{};
   int segment = 0;  ///< the closest segment
   double s = 0.0;   ///< 0..1 along it
+  double curvature = 0.0;  ///< 1/|x − v| where the normal turns with x (open, outside a convex vertex), else 0
 };
 
 /// `sign`: +1 when the strand lies on the left of the walking direction. The gap is (X − a)·n + u·n, the
@@ -46,12 +47,14 @@ PolylineFoot closest_on_polyline(int count, const Vertex& vertex, double sign, d
   double gap = (nx * (X - a[0]) + ny * (Y - a[1])) + (nx * ux + ny * uy);
   const bool at_vertex = (best_s <= 0.0 && best > 0) || (best_s >= 1.0 && best + 2 < count);
   const double dist = std::sqrt(best_d2);
+  double curvature = 0.0;
   if (at_vertex && dist > 1e-14 && gap > 0.0) {
     // Closest to an interior vertex: outside a convex corner the normal turns with the position.
     nx = (x - cx) / dist, ny = (y - cy) / dist;
     gap = dist;
+    curvature = 1.0 / dist;
   }
-  return {gap, {nx, ny}, best, best_s};
+  return {gap, {nx, ny}, best, best_s, curvature};
 }
 
 }  // namespace meniscus::contact_detail

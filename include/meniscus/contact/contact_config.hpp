@@ -44,6 +44,8 @@ struct ContactConfig {
   Table1D heat_flux;                  ///< W/m² out of the strand vs time s (heat = flux)
   Table1D heat_transfer_coefficient;  ///< W/(m² K) vs time s: q = h (T_mold − T) into the strand (heat = coefficient)
   bool adjust = false;                ///< move a mold that starts inside the strand out to touch it (mold_placement.hpp)
+  double damping = 0.0;               ///< τ, s: implicit viscous contact damping −τ k ġ n (0: none)
+  double damping_clearance = 1.0e-4;  ///< m: the damping fades from full at contact to none at this gap
 };
 
 }  // namespace meniscus
