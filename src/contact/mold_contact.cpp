@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstring>
 #include <string>
+#include <type_traits>
+#include <variant>
 
 #include "meniscus/contact/implicit_contact.hpp"
 #include "meniscus/core/error.hpp"
@@ -42,11 +44,13 @@ MoldContact::MoldContact(const ContactConfig& c, const Mesh& mesh, const Model& 
       damping_(c.damping), damping_clearance_(c.damping_clearance), dim_(mesh.dim()), sum_(std::move(sum)) {
   const FacetSet* fs = mesh.find_facet_set(c.group);
   if (!fs) throw InputError(c.where.str() + ": no facet set '" + c.group + "' in the mesh for the contact");
-  if (c.mold.size() < 2)
+  const bool polyline = std::holds_alternative<std::monostate>(c.profile);
+  if (polyline && c.mold.size() < 2)
     throw InputError(c.where.str() + ": the mold polyline needs at least two points (contact.mold)");
   conductance_.critical_gap = c.critical_gap;
   conductance_.gas_conductivity = c.gas_conductivity.empty() ? air_conductivity_table() : c.gas_conductivity;
   conductance_.contact_resistance = c.contact_resistance;
+  conductance_.contact_conductance = c.contact_conductance;
   conductance_.strand_emissivity = c.strand_emissivity;
   conductance_.mold_emissivity = c.mold_emissivity;
 
@@ -54,10 +58,18 @@ MoldContact::MoldContact(const ContactConfig& c, const Mesh& mesh, const Model& 
   std::array<double, 2> centroid{};
   for (int i = 0; i < model.num_nodes; ++i)
     for (int d = 0; d < 2; ++d) centroid[d] += node3(model.x, i)[d] / model.num_nodes;
-  std::vector<std::array<double, 2>> vertices;
-  for (const auto& p : c.mold) vertices.push_back({p[0], p[1]});
-  mold_ = MoldSurface(std::move(vertices), c.velocity_x, c.velocity_y, c.taper, c.casting_speed,
-                      {c.taper_center[0], c.taper_center[1]}, centroid);
+  if (polyline) {
+    std::vector<std::array<double, 2>> vertices;
+    for (const auto& p : c.mold) vertices.push_back({p[0], p[1]});
+    mold_ = MoldSurface(std::move(vertices), c.velocity_x, c.velocity_y, c.taper, c.casting_speed,
+                        {c.taper_center[0], c.taper_center[1]}, centroid);
+  } else {
+    profile_ = c.profile;
+    speed_ = c.casting_speed;
+    meniscus_level_ = c.meniscus_level;
+    local_time_ = c.local_time;
+    if (const auto* p = std::get_if<ProfileMold>(&profile_)) side_ = profile_side(*p, centroid);
+  }
 
   const int nf = nodes_per_facet(mesh.kind), npe = model.nodes_per_cell();
   corner_scratch_.assign(static_cast<std::size_t>(model.num_cells) * npe, 0.0);
@@ -88,17 +100,25 @@ MoldContact::MoldContact(const ContactConfig& c, const Mesh& mesh, const Model& 
   gap_.assign(n, unlimited);
   pressure_.assign(n, 0.0);
   friction_force_.assign(n * 3, 0.0);
+  normal_.assign(n * 2, 0.0);
+  entry_time_.assign(n, 0.0);
+  for (std::size_t i = 0; i < n; ++i)
+    entry_time_[i] = c.local_time.entry_time(node3(model.x, nodes_[i])[2]);
   gap_trial_.assign(n, unlimited);
   pressure_trial_.assign(n, 0.0);
   friction_trial_.assign(n * 3, 0.0);
   mold_.set_time(0.0);
   update_stiffness(model);
   // Initial gaps, so that add_heat before the first add_forces sees the real interface.
-  for (std::size_t i = 0; i < n; ++i) {
-    const double* X = node3(model.x, nodes_[i]);
-    const double* u = node3(model.u, nodes_[i]);
-    gap_[i] = mold_.closest(X[0], X[1], u[0], u[1]).gap;
-  }
+  with_closest([&](const auto& closest) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const double* X = node3(model.x, nodes_[i]);
+      const double* u = node3(model.u, nodes_[i]);
+      const MoldPoint p = closest(X[0], X[1], u[0], u[1], depth(i, 0.0));
+      gap_[i] = p.gap;
+      normal_[i * 2] = p.normal[0], normal_[i * 2 + 1] = p.normal[1];
+    }
+  });
 }
 
 void MoldContact::sum_corners(const Model& m, std::vector<double>& nodal) {
@@ -193,6 +213,17 @@ double MoldContact::stable_step(const Model& m) const {
 
 void MoldContact::add_forces(const Model& m, double t, double dt, std::vector<double>& f) {
   if (t > mold_.time()) mold_.advance(mold_.time(), t - mold_.time());
+  with_closest([&](const auto& closest) { add_forces_with(m, t, dt, f, closest); });
+}
+
+MoldPoint MoldContact::mold_at(double X, double Y, double ux, double uy, double z, double t) const {
+  const double depth = meniscus_level_ + speed_ * std::max(0.0, t - local_time_.entry_time(z));
+  return with_closest([&](const auto& closest) { return closest(X, Y, ux, uy, depth); });
+}
+
+template <class Closest>
+void MoldContact::add_forces_with(const Model& m, double t, double dt, std::vector<double>& f,
+                                  const Closest& closest) {
   ContactSums s;
   s.friction_work = sums_.friction_work;
   for (std::size_t i = 0; i < nodes_.size(); ++i) {
@@ -200,10 +231,11 @@ void MoldContact::add_forces(const Model& m, double t, double dt, std::vector<do
     const double* u = node3(m.u, nodes_[i]);
     const double* v = node3(m.v, nodes_[i]);
     double* fa = node3(f, nodes_[i]);
-    const MoldPoint p = mold_.closest(X[0], X[1], u[0], u[1]);
+    const MoldPoint p = closest(X[0], X[1], u[0], u[1], depth(i, t));
     gap_[i] = p.gap;
+    normal_[i * 2] = p.normal[0], normal_[i * 2 + 1] = p.normal[1];
     double* ft = &friction_force_[i * 3];
-    if (p.gap >= 0.0) {
+    if (p.gap >= 0.0 || !active(i, t)) {  // open, or still above the meniscus
       pressure_[i] = 0.0;
       ft[0] = ft[1] = ft[2] = 0.0;
       continue;
@@ -246,21 +278,27 @@ double MoldContact::conductance_at(std::size_t i, double ts, double tm, double t
 }
 
 double MoldContact::add_heat(const Model& m, double t, std::vector<double>& heat) const {
-  // The heat mode is chosen once per call, not per node.
+  // The heat mode is chosen once per call, not per node. A node above the meniscus (before its local time t_in)
+  // exchanges no heat with the mold; below it the mold's tables are read at its local time t − t_in.
   double total = 0.0;
   switch (heat_mode_) {
     case ContactHeat::flux: {
-      const double q_out = heat_flux_(t);
+      const double q0 = heat_flux_(t);
       for (std::size_t i = 0; i < nodes_.size(); ++i) {
-        const double q = -q_out * area_[i];
+        if (!active(i, t)) continue;
+        const double q = -(entry_time_[i] == 0.0 ? q0 : heat_flux_(t - entry_time_[i])) * area_[i];
         heat[nodes_[i]] += q;
         total += q;
       }
       break;
     }
     case ContactHeat::coefficient: {
-      const double tm = mold_temperature_(t), h = heat_coefficient_(t);
+      const double tm0 = mold_temperature_(t), h0 = heat_coefficient_(t);
       for (std::size_t i = 0; i < nodes_.size(); ++i) {
+        if (!active(i, t)) continue;
+        const double te = t - entry_time_[i];
+        const double tm = entry_time_[i] == 0.0 ? tm0 : mold_temperature_(te);
+        const double h = entry_time_[i] == 0.0 ? h0 : heat_coefficient_(te);
         const double q = h * (tm - m.T[nodes_[i]]) * area_[i];
         heat[nodes_[i]] += q;
         total += q;
@@ -268,10 +306,12 @@ double MoldContact::add_heat(const Model& m, double t, std::vector<double>& heat
       break;
     }
     case ContactHeat::gap_law: {
-      const double tm = mold_temperature_(t);
+      const double tm0 = mold_temperature_(t);
       for (std::size_t i = 0; i < nodes_.size(); ++i) {
+        if (!active(i, t)) continue;
         const int node = nodes_[i];
         const double ts = m.T[node];
+        const double tm = entry_time_[i] == 0.0 ? tm0 : mold_temperature_(t - entry_time_[i]);
         const double q = conductance_(gap_[i], ts, tm) * (tm - ts) * area_[i];
         heat[node] += q;
         total += q;
@@ -368,16 +408,33 @@ void MoldContact::surface_heat(const Model& m, double t, std::vector<double>& fl
                                std::vector<double>& conductance) const {
   flux.assign(nodes_.size(), 0.0);
   conductance.assign(nodes_.size(), 0.0);
-  const double tm = heat_mode_ == ContactHeat::flux ? 0.0 : mold_temperature_(t);
   for (std::size_t i = 0; i < nodes_.size(); ++i) {
-    const double ts = m.T[nodes_[i]];
+    if (!active(i, t)) continue;  // above the meniscus: no mold heat flow
+    const double te = t - entry_time_[i];
     if (heat_mode_ == ContactHeat::flux) {
-      flux[i] = heat_flux_(t);
+      flux[i] = heat_flux_(te);
       conductance[i] = 0.0;  // no mold temperature: a prescribed flux has no conductance
       continue;
     }
-    conductance[i] = conductance_at(i, ts, tm, t);
+    const double ts = m.T[nodes_[i]], tm = mold_temperature_(te);
+    conductance[i] = conductance_at(i, ts, tm, te);
     flux[i] = conductance[i] * (ts - tm);
+  }
+}
+
+void mold_reference_velocity(const std::vector<MoldContact>& contacts, const Model& m, double t,
+                             std::vector<double>& v) {
+  v.assign(static_cast<std::size_t>(m.num_nodes) * 3, 0.0);
+  if (contacts.empty()) return;
+  for (int i = 0; i < m.num_nodes; ++i) {
+    const double* X = node3(m.x, i);
+    const double* u = node3(m.u, i);
+    double* vi = node3(v, i);
+    double nearest = unlimited;
+    for (const MoldContact& c : contacts) {
+      const MoldPoint p = c.mold_at(X[0], X[1], u[0], u[1], X[2], t);
+      if (std::abs(p.gap) < nearest) nearest = std::abs(p.gap), vi[0] = p.velocity[0], vi[1] = p.velocity[1];
+    }
   }
 }
 

@@ -11,6 +11,8 @@
 #include <cctype>
 #include <filesystem>
 #include <string>
+#include <type_traits>
+#include <variant>
 
 #include "meniscus/input/deck_schema.hpp"
 #include "meniscus/input/parse_deck.hpp"
@@ -122,19 +124,29 @@ void write_material(Writer& w, const MaterialConfig& m) {
 
 std::string point(const std::array<double, 3>& p) { return list({p[0], p[1], p[2]}); }
 
+std::string points(const std::vector<std::array<double, 3>>& v) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < v.size(); ++i) s += fmt::format("{}[{}, {}]", i ? ", " : "", num(v[i][0]), num(v[i][1]));
+  return s + "]";
+}
+
 void write_contact(Writer& w, const ContactConfig& c) {
   w.header("[[contact]]");
   w.line("group", str(c.group), "contact[].group");
-  std::string mold = "[";
-  for (std::size_t i = 0; i < c.mold.size(); ++i)
-    mold += fmt::format("{}[{}, {}]", i ? ", " : "", num(c.mold[i][0]), num(c.mold[i][1]));
-  w.line("mold", mold + "]", "contact[].mold");
-  if (c.adjust) w.comment("the mold above is the adjusted one (moved out to touch the strand); adjust = true found it");
-  w.line("velocity_x", table(c.velocity_x, "t"), "contact[].velocity_x");
-  w.line("velocity_y", table(c.velocity_y, "t"), "contact[].velocity_y");
-  w.line("taper", num(c.taper), "contact[].taper");
+  const bool polyline = std::holds_alternative<std::monostate>(c.profile);
+  if (polyline) {
+    w.line("mold", points(c.mold), "contact[].mold");
+    if (c.adjust)
+      w.comment("the mold above is the adjusted one (moved out to touch the strand); adjust = true found it");
+    w.line("velocity_x", table(c.velocity_x, "t"), "contact[].velocity_x");
+    w.line("velocity_y", table(c.velocity_y, "t"), "contact[].velocity_y");
+    w.line("taper", num(c.taper), "contact[].taper");
+    w.line("taper_center", point(c.taper_center), "contact[].taper_center");
+  } else {
+    w.line("meniscus_level", num(c.meniscus_level), "contact[].meniscus_level");
+    if (c.local_time.active) w.line("leading_edge", num(c.local_time.leading_edge), "contact[].leading_edge");
+  }
   w.line("casting_speed", num(c.casting_speed), "contact[].casting_speed");
-  w.line("taper_center", point(c.taper_center), "contact[].taper_center");
   w.line("friction", num(c.friction), "contact[].friction");
   w.line("penalty_scale", num(c.penalty_scale), "contact[].penalty_scale");
   const char* heat = c.heat == ContactHeat::flux ? "flux" : c.heat == ContactHeat::coefficient ? "coefficient" : "gap";
@@ -149,10 +161,44 @@ void write_contact(Writer& w, const ContactConfig& c) {
       w.line("gas_conductivity", table(c.gas_conductivity, "T"), "contact[].gas_conductivity");
     else
       w.comment("gas_conductivity: air at 1 atm (the default)");
-    w.line("contact_resistance", num(c.contact_resistance), "contact[].contact_resistance");
+    if (c.contact_conductance > 0.0)
+      w.line("h0", num(c.contact_conductance), "contact[].h0");
+    else
+      w.line("contact_resistance", num(c.contact_resistance), "contact[].contact_resistance");
     w.line("strand_emissivity", num(c.strand_emissivity), "contact[].strand_emissivity");
     w.line("mold_emissivity", num(c.mold_emissivity), "contact[].mold_emissivity");
   }
+  // The section's sub-tables close the contact (a TOML table header ends the [[contact]] keys).
+  std::visit(
+      [&](const auto& form) {
+        using Form = std::decay_t<decltype(form)>;
+        if constexpr (std::is_same_v<Form, FunnelMold>) {
+          w.header("[contact.funnel]");
+          w.line("half_width", num(form.half_width), "contact[].funnel.half_width");
+          w.line("narrow_face_thickness", num(form.narrow_face_thickness), "contact[].funnel.narrow_face_thickness");
+          w.line("crown", num(form.crown), "contact[].funnel.crown");
+          w.line("funnel_length", num(form.funnel_length), "contact[].funnel.funnel_length");
+          w.line("inner_flat", num(form.inner_flat), "contact[].funnel.inner_flat");
+          w.line("inflection", num(form.inflection), "contact[].funnel.inflection");
+          w.line("outer_flat", num(form.outer_flat), "contact[].funnel.outer_flat");
+          w.line("taper", num(form.taper), "contact[].funnel.taper");
+        } else if constexpr (std::is_same_v<Form, RectangleMold>) {
+          w.header("[contact.rectangle]");
+          w.line("half_width_x", num(form.half_width_x), "contact[].rectangle.half_width_x");
+          w.line("half_width_y", num(form.half_width_y), "contact[].rectangle.half_width_y");
+          w.line("corner_radius", num(form.corner_radius), "contact[].rectangle.corner_radius");
+          w.line("taper", num(form.taper), "contact[].rectangle.taper");
+        } else if constexpr (std::is_same_v<Form, ProfileMold>) {
+          for (std::size_t k = 0; k < form.depths.size(); ++k) {
+            w.header("[[contact.profile]]");
+            w.line("depth", num(form.depths[k]), "contact[].profile[].depth");
+            std::vector<std::array<double, 3>> p;
+            for (const auto& q : form.points[k]) p.push_back({q[0], q[1], 0.0});
+            w.line("points", points(p), "contact[].profile[].points");
+          }
+        }
+      },
+      c.profile);
 }
 
 }  // namespace
@@ -228,6 +274,10 @@ std::string describe_deck(const Deck& deck, const std::filesystem::path& written
                        bc.kind == MechanicalBcKind::displacement ? "m vs s"
                        : bc.kind == MechanicalBcKind::velocity   ? "m/s vs s"
                                                                  : "Pa vs s");
+    if (bc.local_time.active) {
+      w.line("casting_speed", num(bc.local_time.casting_speed), "mechanical_bc[].casting_speed");
+      w.line("leading_edge", num(bc.local_time.leading_edge), "mechanical_bc[].leading_edge");
+    }
   }
 
   for (const auto& c : deck.contacts) write_contact(w, c);
@@ -261,6 +311,7 @@ std::string describe_deck(const Deck& deck, const std::filesystem::path& written
   w.line("thermal_subcycling", t.thermal_subcycling ? "true" : "false", "time.thermal_subcycling");
   w.line("bulk_viscosity", num(t.bulk_viscosity), "time.bulk_viscosity");
   w.line("energy_ratio_warning", num(t.energy_ratio_warning), "time.energy_ratio_warning");
+  w.line("reference_motion", str(t.mold_reference_motion ? "mold" : "rest"), "time.reference_motion");
   w.line("checkpoint_every", num(t.checkpoint_every), "time.checkpoint_every");
   w.line("progress_interval", num(t.progress_interval), "time.progress_interval");
   }

@@ -6,7 +6,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
+#include <variant>
 
+#include "meniscus/contact/mold_profile.hpp"
 #include "meniscus/contact/mold_surface.hpp"
 #include "meniscus/core/error.hpp"
 
@@ -28,6 +31,29 @@ MoldSurface mold_at_start(const ContactConfig& c, const Mesh& mesh) {
   return MoldSurface(std::move(v), Table1D(0.0), Table1D(0.0), 0.0, 0.0, {0.0, 0.0}, centroid(mesh));
 }
 
+/// gap(x, y) of a strand point to the mold at t = 0: the polyline, or a depth-dependent section at the meniscus
+/// level (where every node meets the mold, at its local time in 3D).
+template <class Fn>
+void with_start_gap(const ContactConfig& c, const Mesh& mesh, Fn&& fn) {
+  std::visit(
+      [&](const auto& form) {
+        using Form = std::decay_t<decltype(form)>;
+        const double z = c.meniscus_level, v = c.casting_speed;
+        if constexpr (std::is_same_v<Form, std::monostate>) {
+          const MoldSurface mold = mold_at_start(c, mesh);
+          fn([&](double x, double y) { return mold.closest(x, y).gap; });
+        } else if constexpr (std::is_same_v<Form, ProfileMold>) {
+          const double side = profile_side(form, centroid(mesh));
+          fn([&](double x, double y) { return mold_point(form, x, y, 0.0, 0.0, z, v, side).gap; });
+        } else {
+          fn([&](double x, double y) { return mold_point(form, x, y, 0.0, 0.0, z, v).gap; });
+        }
+      },
+      c.profile);
+}
+
+bool is_polyline(const ContactConfig& c) { return std::holds_alternative<std::monostate>(c.profile); }
+
 std::string node_name(const Mesh& mesh, int node) {
   const double* x = &mesh.coordinates[static_cast<std::size_t>(node) * 3];
   return fmt::format("node {} at ({:.6g}, {:.6g}) m",
@@ -39,16 +65,17 @@ std::string node_name(const Mesh& mesh, int node) {
 MoldPlacement mold_placement(const ContactConfig& c, const Mesh& mesh) {
   MoldPlacement p;
   const NodeSet* ns = mesh.find_node_set(c.group);
-  if (!ns || c.mold.size() < 2) return p;
-  const MoldSurface mold = mold_at_start(c, mesh);
-  for (int node : ns->nodes) {
-    const double* x = &mesh.coordinates[static_cast<std::size_t>(node) * 3];
-    const double gap = mold.closest(x[0], x[1]).gap;
-    ++p.nodes;
-    p.nearest_gap = std::min(p.nearest_gap, gap);
-    if (-gap > penetration_tolerance) ++p.penetrating;
-    if (-gap > p.deepest) p.deepest = -gap, p.deepest_node = node;
-  }
+  if (!ns || (is_polyline(c) && c.mold.size() < 2)) return p;
+  with_start_gap(c, mesh, [&](const auto& gap_at) {
+    for (int node : ns->nodes) {
+      const double* x = &mesh.coordinates[static_cast<std::size_t>(node) * 3];
+      const double gap = gap_at(x[0], x[1]);
+      ++p.nodes;
+      p.nearest_gap = std::min(p.nearest_gap, gap);
+      if (-gap > penetration_tolerance) ++p.penetrating;
+      if (-gap > p.deepest) p.deepest = -gap, p.deepest_node = node;
+    }
+  });
   return p;
 }
 
@@ -81,8 +108,14 @@ std::vector<std::string> check_mold_placement(Deck& deck, const Mesh& mesh) {
   std::vector<std::string> warnings;
   for (std::size_t k = 0; k < deck.contacts.size(); ++k) {
     ContactConfig& c = deck.contacts[k];
-    const SourceRef where = deck.sources.at(fmt::format("contact[{}].mold", k));
+    const SourceRef where = is_polyline(c) ? deck.sources.at(fmt::format("contact[{}].mold", k)) : c.profile_where;
     MoldPlacement p = mold_placement(c, mesh);
+    if (p.penetrating > 0 && !is_polyline(c))
+      throw InputError(fmt::format(
+          "{}: the strand starts inside this mold: {} of the {} nodes of '{}' are behind it at the meniscus level "
+          "Z = {:g} m, the deepest {:.4g} mm ({}); the mold section must start on or outside the strand surface",
+          where.str(), p.penetrating, p.nodes, c.group, c.meniscus_level, 1e3 * p.deepest,
+          node_name(mesh, p.deepest_node)));
     if (p.penetrating > 0) {
       if (!c.adjust)
         throw InputError(fmt::format(

@@ -6,7 +6,9 @@
 //   thermal flux / convection, mechanical pressure → a facet set (boundary of the mesh dimension − 1)
 //   thermal temperature, fixed / displacement / velocity / tie / symmetry → any node set (facet sets are node sets
 //   too); a symmetry group must also be planar with the given normal
-// and the options that only make sense in one dimension: `plane` and no z component on 2D meshes.
+// and the options that only make sense in one dimension: `plane` and no z component on 2D meshes; local time
+// (`leading_edge`) only on 3D meshes, with every node reaching the meniscus at t ≥ 0. Where each mold starts
+// against the strand is checked in mold_placement.hpp.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -110,6 +112,20 @@ SourceRef sibling(SourceRef where, std::string_view key) {
   return where;
 }
 
+/// A node of `group` whose local time would be negative (below the leading edge, z > leading_edge), or a 2D mesh.
+void require_local_time(const Mesh& mesh, const LocalTime& lt, const std::string& group, const SourceRef& where) {
+  if (mesh.dim() != 3) fail(where, "local time applies to a 3D piece of strand; this mesh is 2D");
+  const NodeSet* ns = mesh.find_node_set(group);
+  if (!ns) return;
+  for (int node : ns->nodes) {
+    const double z = mesh.coordinates[static_cast<std::size_t>(node) * 3 + 2];
+    if (z > lt.leading_edge + 1e-9)
+      fail(where, fmt::format("node {} of '{}' lies below the leading edge (z = {} m > {} m): every node must "
+                              "reach the meniscus at t ≥ 0", mesh.node_source_ids.empty() ? node : mesh.node_source_ids[node],
+                              group, z, lt.leading_edge));
+  }
+}
+
 }  // namespace
 
 void validate_deck_against_mesh(const Deck& deck, const Mesh& mesh) {
@@ -144,7 +160,12 @@ void validate_deck_against_mesh(const Deck& deck, const Mesh& mesh) {
       fail(sibling(bc.where, "components"), "component z on a 2D mesh (only x and y exist)");
   }
   refuse_ties_on_skew_planes(deck, mesh);
-  for (const auto& c : deck.contacts) require_facets(mesh, c.where, c.group, "a mold contact");
+  for (const auto& c : deck.contacts) {
+    require_facets(mesh, c.where, c.group, "a mold contact");
+    if (c.local_time.active) require_local_time(mesh, c.local_time, c.group, sibling(c.where, "leading_edge"));
+  }
+  for (const auto& bc : deck.mechanical_bcs)
+    if (bc.local_time.active) require_local_time(mesh, bc.local_time, bc.group, sibling(bc.where, "leading_edge"));
 }
 
 }  // namespace meniscus

@@ -12,6 +12,11 @@ double kick_and_drift(Model& m, double dt_prev, double dt) {
   const double* a = m.a.data();
   const double* mass = m.mass.data();
   const std::uint8_t* owned = m.node_owned.data();
+  // With time.reference_motion = "mold" the kinetic energy of the unsteady motion: v less its mean over the last
+  // mass-scaling interval, or less the mold-carried velocity until there is one.
+  const double* vr = !m.mean_velocity.empty()        ? m.mean_velocity.data()
+                     : !m.reference_velocity.empty() ? m.reference_velocity.data()
+                                                     : nullptr;
   double ke = 0.0;
   // The three components of a node are consecutive: one flat pass over the 3N entries, node by node.
   for (int i = 0; i < m.num_nodes; ++i, v += 3, u += 3, a += 3) {
@@ -19,7 +24,8 @@ double kick_and_drift(Model& m, double dt_prev, double dt) {
     for (int d = 0; d < 3; ++d) {
       v[d] += h * a[d];
       u[d] += dt * v[d];
-      v2 += v[d] * v[d];
+      const double w = vr ? v[d] - vr[static_cast<std::size_t>(i) * 3 + d] : v[d];
+      v2 += w * w;
     }
     ke += owned[i] ? 0.5 * mass[i] * v2 : 0.0;
   }

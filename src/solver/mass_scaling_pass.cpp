@@ -29,6 +29,10 @@ void Simulation::rescale_masses() {
   for (std::size_t k = 0; k < nt; ++k)
     if (!m.ties[k].nodes.empty())
       tie_momentum_[k] = node3(m.v, m.ties[k].nodes[0])[m.ties[k].component] * masses_.tie_mass[k];
+  if (tc.mold_reference_motion) {
+    mold_reference_velocity(contacts_, m, time_, m.reference_velocity);
+    update_mean_velocity(m, time_);
+  }
   conserve_momentum(m);
   // One reduction: each tie's new mass (exact) and the physical and scaled totals.
   global_sums_.reduce_masses(m, dist_.owned_nodes, masses_);

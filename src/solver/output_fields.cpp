@@ -94,6 +94,15 @@ void OutputFields::collect(const Simulation& sim, const OutputConfig& out, bool 
     if (out.wants("heat_flux")) add("heat_flux", q, 1, false);
     if (out.wants("gap_conductance")) add("gap_conductance", h, 1, false);
   }
+  if (out.wants("mold_normal")) {
+    // The mold's unit normal towards the strand at each contact node (of the last add_forces): the local tangent
+    // that the tangential stress is rotated to.
+    std::vector<double> n(static_cast<std::size_t>(m.num_nodes) * 3, 0.0);
+    for (const MoldContact& c : sim.contacts())
+      for (std::size_t k = 0; k < c.nodes().size(); ++k)
+        for (int d = 0; d < 2; ++d) node3(n, c.nodes()[k])[d] = c.normals()[k * 2 + d];
+    add("mold_normal", n, 3, false);
+  }
   if (out.wants("mass_scaling")) {
     std::vector<double> ms(m.num_cells, 1.0);
     for (const Block& b : m.blocks)

@@ -86,6 +86,12 @@ void Simulation::initialize() {
   global_sums_.reduce_step(m, sums_, 0.0, owned_enthalpy(), 0.0, totals_);
   reduce_limits();
   accelerate(tc.mass_scaling() ? target_dt() : std::max(tc.fixed_dt, 0.0));
+  if (tc.mold_reference_motion) {
+    // The strand enters the mold moving with it (a mold that struck the resting, mass-scaled strand at t = 0
+    // would dissipate as much work as it gave kinetic energy).
+    mold_reference_velocity(contacts_, m, 0.0, m.reference_velocity);
+    for (std::size_t k = 0; k < m.v.size(); ++k) m.v[k] = m.dof_constrained[k] ? 0.0 : m.reference_velocity[k];
+  }
   enthalpy0_ = totals_.stored_enthalpy;
   const double added_mass = energy_.added_mass_ratio;
   energy_ = EnergyAudit{};

@@ -10,7 +10,7 @@ source "$(dirname "$0")/cli_lib.sh" "${@:1:4}"
 reader=$5
 all_fields='["temperature", "displacement", "velocity", "stress", "von_mises_stress", "principal_stress",
   "equivalent_plastic_strain", "liquid_fraction", "active_law", "mass_scaling", "gap", "contact_pressure",
-  "heat_flux", "gap_conductance"]'
+  "heat_flux", "gap_conductance", "mold_normal"]'
 sed "s#\.\./meshes/#$SRC/meshes/#" "$SRC/cases/weiner_boley_2d.toml" >wb_mold.toml
 cat >>wb_mold.toml <<'TOML'
 

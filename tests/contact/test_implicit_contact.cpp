@@ -224,5 +224,23 @@ TEST(GapConductance, StrandSlopeMatchesFiniteDifferences) {
   EXPECT_LE(worst, 1e-6);
 }
 
+TEST(GapConductance, StrandSlopeWithAnExplicitH0MatchesFiniteDifferences) {
+  GapConductance h;
+  h.critical_gap = 1e-4;
+  h.gas_conductivity = air_conductivity_table();
+  h.contact_conductance = 2000.0;
+  double worst = 0.0;
+  for (double gap : {2e-4, 1e-3})  // wider than d0 (at or below it h = h0, slope 0)
+    for (double ts : {900.0, 1250.0, 1480.0}) {
+      const double d = 1e-3;
+      const double fd = (h(gap, ts + d, 150.0) - h(gap, ts - d, 150.0)) / (2 * d);
+      const double s = h.strand_slope(gap, ts, 150.0);
+      worst = std::max(worst, std::abs(fd - s) / std::abs(s));
+    }
+  EXPECT_EQ(h.strand_slope(5e-5, 1250.0, 150.0), 0.0);
+  std::printf("gap conductance with h0: max |dh/dTs_fd - dh/dTs| / |dh/dTs| = %.2e\n", worst);
+  EXPECT_LE(worst, 1e-6);
+}
+
 }  // namespace
 }  // namespace meniscus

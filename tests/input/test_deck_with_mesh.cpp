@@ -8,6 +8,7 @@
 #include <string>
 
 #include "meniscus/core/error.hpp"
+#include "meniscus/input/mold_placement.hpp"
 #include "meniscus/input/parse_deck.hpp"
 #include "meniscus/mesh/gmsh_reader.hpp"
 
@@ -40,6 +41,28 @@ TEST(DeckWithMesh, GoodDecksMatchTheirMesh) {
   }
 }
 
+TEST(DeckWithMesh, MoldStartingInsideTheStrandIsRefused) {
+  // The funnel of cases/funnel_2d.toml with 1 mm less crown than its mesh was drawn for (a coarse mesh: the check
+  // reads only the surface).
+  const fs::path file = deck_path("mesh_bad/funnel_starts_inside_strand.toml");
+  Deck d = parse_deck(file);
+  const Mesh m = mesh_of(d);
+  try {
+    validate_deck_against_mesh(d, m);
+    check_mold_placement(d, m);
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    EXPECT_EQ(msg.substr(0, file.string().size()), file.string());
+    EXPECT_EQ(msg.substr(file.string().size(), expected_fragment(file).size()), expected_fragment(file)) << msg;
+  }
+  // The same deck with the mesh's crown passes.
+  Deck good = parse_deck(file, {"contact[0].funnel.crown=0.025"});
+  const Mesh gm = mesh_of(good);
+  EXPECT_NO_THROW(validate_deck_against_mesh(good, gm));
+  EXPECT_NO_THROW(check_mold_placement(good, gm));
+}
+
 TEST(DeckWithMesh, GroupErrorsAgainstTheRealMesh) {
   for (const char* name : {"bad/missing_mesh_group.toml", "bad/wrong_group_kind.toml", "bad/z_component_in_2d.toml",
                            "mesh_bad/symmetry_not_planar.toml"}) {
@@ -60,10 +83,11 @@ TEST(DeckWithMesh, GroupErrorsAgainstTheRealMesh) {
 
 TEST(DeckWithMesh, ATieOnASkewSymmetryPlaneIsRefused) {
   const fs::path file = deck_path("mesh_bad/tie_on_skew_plane.toml");
-  const Deck d = parse_deck(file);
+  Deck d = parse_deck(file);
   const Mesh m = mesh_of(d);
   try {
     validate_deck_against_mesh(d, m);
+    check_mold_placement(d, m);
     ADD_FAILURE() << "accepted";
   } catch (const InputError& e) {
     const std::string msg = e.what();

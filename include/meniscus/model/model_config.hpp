@@ -9,6 +9,7 @@
 #include "meniscus/core/source_ref.hpp"
 #include "meniscus/core/table.hpp"
 #include "meniscus/element/element_options.hpp"
+#include "meniscus/model/local_time.hpp"
 
 namespace meniscus {
 
@@ -46,6 +47,7 @@ struct MechanicalBc {
   Table1D value;                     ///< m (displacement), m/s (velocity), Pa (pressure, outward load) vs time s
   std::array<double, 3> normal{};    ///< symmetry: unit normal of the plane (any orientation)
   SourceRef normal_where;            ///< symmetry: where the normal is given
+  LocalTime local_time;              ///< ferrostatic in 3D: p at each node's local time t − t_in (eq. 29)
 };
 
 }  // namespace meniscus

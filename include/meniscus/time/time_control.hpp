@@ -48,6 +48,9 @@ struct TimeControl {
   bool thermal_subcycling = true;    ///< thermal sub-steps inside one mechanical step when its limit is lower
   double bulk_viscosity = 0.06;      ///< linear bulk viscosity coefficient (damps volumetric ringing)
   double energy_ratio_warning = 0.05;  ///< warn when kinetic/strain energy exceeds this (the paper's 5 %)
+  /// The strand's quasi-static motion is the one its molds carry it with (reference_motion = "mold"): it starts
+  /// with that velocity, mass scaling adds mass moving with it, and the audit's KE is that of v − v_mold.
+  bool mold_reference_motion = false;
   double checkpoint_every = 0.0;     ///< s of simulated time; 0 = only on SIGINT/failure
   double progress_interval = 1.0;    ///< s of wall time between progress lines
   ImplicitControl implicit;          ///< time.method = "implicit" only
