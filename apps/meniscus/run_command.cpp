@@ -78,9 +78,10 @@ void add_run_commands(CLI::App& app, Action& action) {
             "meniscus: %s at t = %.6g s after %ld steps in %.3f s wall: %d cells, %.1f ns per element-step, "
             "max KE/SE %.3g, max added-mass ratio %.3g, peak RSS %.0f MB\n  results in %s\n",
             s.status.c_str(), s.end_time, s.steps, s.wall_s, s.elements, s.ns_per_element_step,
-            s.energy.max_ke_se_ratio, s.energy.max_added_mass_ratio, s.peak_rss_mb, opt.output_dir.c_str());
+            s.energy.ke_se.value, s.energy.added_mass.value, s.peak_rss_mb, opt.output_dir.c_str());
       }
-      return s.interrupted ? 130 : 0;
+      if (s.interrupted) return 130;
+      return s.audit != AuditVerdict::within && c.deck.time.audit_fails_run ? exit_audit_failure : 0;
     };
   });
 

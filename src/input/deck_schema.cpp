@@ -233,8 +233,11 @@ constexpr KeyDescriptor schema[] = {
   {"time.target_dt", K::time_table, N::optional, "0.0", "s", non_negative, "",
    "When > 0, variable mass scaling raises nodal masses so that the mechanical step reaches this. A table "
    "`{ t = [...], value = [...] }` (linear in simulated time, all values > 0) lets the step grow as the solid "
-   "takes over, e.g. small while a nearly all-liquid slice holds no strain energy (see docs/billet.md). A target "
-   "above a tenth of time.end is refused (inertia would set the stresses)."},
+   "takes over, e.g. small while a nearly all-liquid slice holds no strain energy (see docs/billet.md). "
+   "`\"auto\"`: mass scaling with the largest step that keeps the energy audit (energy_ratio_warning, "
+   "added_mass_limit) within its limits, chosen again every mass_scaling_interval steps as the shell forms "
+   "(docs/theory.md, \"The automatic step\"). A target above a tenth of time.end is refused (inertia would set "
+   "the stresses)."},
   {"time.fixed_dt", K::real, N::optional, "0.0", "s", non_negative, "",
    "When > 0, forces this step without mass scaling; refused above the stable limit. Exclusive with target_dt."},
   {"time.mass_scaling_interval", K::integer, N::optional, "100", "steps", at_least(1), "",
@@ -246,7 +249,19 @@ constexpr KeyDescriptor schema[] = {
   {"time.bulk_viscosity", K::real, N::optional, "0.06", "", non_negative, "",
    "Linear bulk viscosity coefficient (damps volumetric ringing)."},
   {"time.energy_ratio_warning", K::real, N::optional, "0.05", "", positive, "",
-   "Warn when kinetic / strain energy exceeds this (the paper keeps it below 5 %)."},
+   "The energy audit's limit on the kinetic / stored energy ratio KE/(SE + W_p), the kinetic energy of the mean "
+   "motion over windows of audit_window steps, from the first step (the paper keeps it below 5 %)."},
+  {"time.audit_window", K::integer, N::optional, "1000", "steps", at_least(1), "",
+   "Steps per window of the energy audit: long against the ringing of a freshly solidified cell or of the "
+   "slice on its supports (tens to hundreds of steps, whatever the step), whose to-and-fro motion the window's "
+   "mean velocity leaves out. With target_dt = \"auto\" the step is chosen again at the end of each window."},
+  {"time.added_mass_limit", K::real, N::optional, "1e9", "", positive, "",
+   "The energy audit's limit on the added-mass ratio (Σm_s − Σm)/Σm. The verified cases run at 1e6-1e8 "
+   "(docs/theory.md); beyond this limit nothing is verified."},
+  {"time.audit", K::choice, N::optional, "\"fail\"", "", any, "fail|warn",
+   "A run that ends with an audit peak above its limit: `fail` exits with code 5 (status \"audit failed\"), "
+   "`warn` exits 0 with status \"completed outside the audit's limits\". Either way summary.json names the "
+   "criterion, its peak and when it happened."},
   {"time.checkpoint_every", K::real, N::optional, "0.0", "s", non_negative, "",
    "Simulated time between checkpoints; 0 writes one only on SIGINT or failure."},
   {"time.progress_interval", K::real, N::optional, "1.0", "s (wall)", non_negative, "",

@@ -235,14 +235,21 @@ std::string describe_deck(const Deck& deck, const std::filesystem::path& written
   const TimeControl& t = deck.time;
   w.header("[time]");
   w.line("end", num(t.end_time), "time.end");
-  w.line_with_unit("target_dt", t.target_dt.is_constant() ? num(t.target_dt(0.0)) : table(t.target_dt, "t"),
-                   t.mass_scaling() ? "s, mass scaling on" : "s, mass scaling off");
+  w.line_with_unit("target_dt",
+                   t.auto_step                  ? std::string("\"auto\"")
+                   : t.target_dt.is_constant() ? num(t.target_dt(0.0))
+                                               : table(t.target_dt, "t"),
+                   t.auto_step ? "s, mass scaling on, step chosen by the audit"
+                   : t.mass_scaling() ? "s, mass scaling on" : "s, mass scaling off");
   w.line("fixed_dt", num(t.fixed_dt), "time.fixed_dt");
   w.line("mass_scaling_interval", fmt::format("{}", t.mass_scaling_interval), "time.mass_scaling_interval");
   w.line("safety_factor", num(t.safety_factor), "time.safety_factor");
   w.line("thermal_subcycling", t.thermal_subcycling ? "true" : "false", "time.thermal_subcycling");
   w.line("bulk_viscosity", num(t.bulk_viscosity), "time.bulk_viscosity");
   w.line("energy_ratio_warning", num(t.energy_ratio_warning), "time.energy_ratio_warning");
+  w.line("audit_window", fmt::format("{}", t.audit_window), "time.audit_window");
+  w.line("added_mass_limit", num(t.added_mass_limit), "time.added_mass_limit");
+  w.line("audit", t.audit_fails_run ? "\"fail\"" : "\"warn\"", "time.audit");
   w.line("checkpoint_every", num(t.checkpoint_every), "time.checkpoint_every");
   w.line("progress_interval", num(t.progress_interval), "time.progress_interval");
 

@@ -311,7 +311,13 @@ TimeControl read_time(const TomlReader& r, const Section& root) {
   const Section s = r.section(root, "time");
   TimeControl t;
   t.end_time = r.real(s, "end");
-  t.target_dt = r.table(s, "target_dt");
+  const toml::node* target = r.node(s, "target_dt");
+  t.auto_step = target && target->is_string();
+  if (t.auto_step && target->value<std::string>() != "auto")
+    r.fail(target, s.child("target_dt"),
+           fmt::format("expected a number, a table {{ t = [...], value = [...] }} or \"auto\", got \"{}\"",
+                       *target->value<std::string>()));
+  if (!t.auto_step) t.target_dt = r.table(s, "target_dt");
   const std::vector<double>& steps = t.target_dt.y();
   if (!t.target_dt.is_constant() && *std::min_element(steps.begin(), steps.end()) <= 0.0)
     r.fail(r.node(s, "target_dt"), s.child("target_dt.value"),
@@ -325,6 +331,9 @@ TimeControl read_time(const TomlReader& r, const Section& root) {
   t.thermal_subcycling = r.boolean(s, "thermal_subcycling");
   t.bulk_viscosity = r.real(s, "bulk_viscosity");
   t.energy_ratio_warning = r.real(s, "energy_ratio_warning");
+  t.audit_window = r.integer(s, "audit_window");
+  t.added_mass_limit = r.real(s, "added_mass_limit");
+  t.audit_fails_run = r.choice(s, "audit") == "fail";
   t.checkpoint_every = r.real(s, "checkpoint_every");
   t.progress_interval = r.real(s, "progress_interval");
   return t;

@@ -15,14 +15,15 @@
 namespace meniscus {
 namespace {
 
-constexpr char magic[8] = {'M', 'N', 'S', 'C', 'K', 'P', 'T', '5'};
-constexpr int node_row = 15;  // u v a f (3 each), mass, T, H
+constexpr char magic[8] = {'M', 'N', 'S', 'C', 'K', 'P', 'T', '6'};
+constexpr int node_row = 18;  // u v a f (3 each), mass, T, H, u at the audit window's start (3)
 constexpr int cell_row = 10;  // stress (6), λ, μ, scaled density, liquid
 
 struct Scalars {
   double time, dt_prev, dt_nominal;
   long steps, steps_since_scaling, thermal_substeps;
   double enthalpy0, ke_checkpoint, added_mass_ratio, initial_limit, mech_dt, thermal_dt, gps_force, gps_stiffness;
+  double auto_dt, window_t0, window_ez0;
   EnergyAudit energy;
   OutOfPlane out_of_plane;
 };
@@ -76,6 +77,7 @@ void Simulation::write_checkpoint(const std::filesystem::path& file) const {
     for (const auto* a : {&m.u, &m.v, &m.a, &m.f})
       for (int d = 0; d < 3; ++d) rows.push_back((*a)[static_cast<std::size_t>(i) * 3 + d]);
     rows.insert(rows.end(), {m.mass[i], m.T[i], m.H[i]});
+    for (int d = 0; d < 3; ++d) rows.push_back(window_u0_[static_cast<std::size_t>(i) * 3 + d]);
     ids.push_back(dist_.node_global[i]);
   }
   const std::vector<char> nodes = gather_rows(comm_, {reinterpret_cast<const char*>(rows.data()), rows.size() * 8},
@@ -126,7 +128,8 @@ void Simulation::write_checkpoint(const std::filesystem::path& file) const {
     try {
       const Scalars sc{time_, dt_prev_, dt_nominal_, steps_, steps_since_scaling_, thermal_substeps_, enthalpy0_,
                        ke_checkpoint_, energy_.added_mass_ratio, initial_limit_, mech_limit_.dt, thermal_limit_.dt,
-                       totals_.out_of_plane_force, totals_.out_of_plane_stiffness, energy_, m.out_of_plane};
+                       totals_.out_of_plane_force, totals_.out_of_plane_stiffness, auto_dt_, window_t0_, window_ez0_, energy_,
+                       m.out_of_plane};
       const std::filesystem::path tmp = file.string() + ".tmp";
       {
         std::ofstream os(tmp, std::ios::binary);
@@ -181,6 +184,7 @@ void Simulation::read_checkpoint(const std::filesystem::path& file) {
   initial_limit_ = sc.initial_limit;
   mech_limit_.dt = sc.mech_dt, thermal_limit_.dt = sc.thermal_dt;
   totals_.out_of_plane_force = sc.gps_force, totals_.out_of_plane_stiffness = sc.gps_stiffness;
+  auto_dt_ = sc.auto_dt, window_t0_ = sc.window_t0, window_ez0_ = sc.window_ez0;
   energy_ = sc.energy;
   energy_.added_mass_ratio = sc.added_mass_ratio;
   m.out_of_plane = sc.out_of_plane;
@@ -198,6 +202,7 @@ void Simulation::read_checkpoint(const std::filesystem::path& file) {
     for (auto* a : {&m.u, &m.v, &m.a, &m.f})
       for (int d = 0; d < 3; ++d) (*a)[static_cast<std::size_t>(i) * 3 + d] = r[k++];
     m.mass[i] = r[12], m.T[i] = r[13], m.H[i] = r[14];
+    for (int d = 0; d < 3; ++d) window_u0_[static_cast<std::size_t>(i) * 3 + d] = r[15 + d];
   }
   refresh_inverses(m);
   for (Block& b : m.blocks) {

@@ -7,7 +7,7 @@
 namespace meniscus {
 
 EnergyAlarm record_step(EnergyAudit& e, const StepTotals& t, double out_of_plane_kinetic, double enthalpy0,
-                        long steps, double time, double end_time, double& ke_checkpoint) {
+                        long steps, double time, int window, double& ke_checkpoint) {
   double ke = t.kinetic_energy;
   ke += out_of_plane_kinetic;
   e.kinetic = ke;
@@ -22,13 +22,58 @@ EnergyAlarm record_step(EnergyAudit& e, const StepTotals& t, double out_of_plane
     if (ke > 1e6 * ke_checkpoint && ke > bound && ke_checkpoint > 0.0) return EnergyAlarm::runaway;
     ke_checkpoint = ke;
   }
-  const double stored = e.strain + e.plastic_work;
-  e.max_stored = std::max(e.max_stored, stored);
-  if (stored > 0.0 && e.first_stored_time < 0.0) e.first_stored_time = time;
-  if (stored > 0.0 && stored >= 0.01 * e.max_stored && time >= e.first_stored_time + 0.01 * end_time)
-    e.max_ke_se_ratio = std::max(e.max_ke_se_ratio, ke / stored);
-  e.max_added_mass_ratio = std::max(e.max_added_mass_ratio, e.added_mass_ratio);
+  e.window_stored += e.strain + e.plastic_work;
+  e.window_full = ++e.window_steps >= window;
+  e.added_mass.offer(e.added_mass_ratio, time, steps);
   return EnergyAlarm::none;
+}
+
+double mean_motion_kinetic(std::span<const double> mass, std::span<const double> u, std::span<const double> u0,
+                           std::span<const std::int32_t> nodes, double duration) {
+  double twice = 0.0;
+  for (const std::int32_t i : nodes) {
+    const std::size_t k = static_cast<std::size_t>(i) * 3;
+    const double dx = u[k] - u0[k], dy = u[k + 1] - u0[k + 1], dz = u[k + 2] - u0[k + 2];
+    twice += mass[static_cast<std::size_t>(i)] * (dx * dx + dy * dy + dz * dz);
+  }
+  return duration > 0.0 ? 0.5 * twice / (duration * duration) : 0.0;
+}
+
+bool any_solid_cell(const Model& m) {
+  for (const Block& b : m.blocks) {
+    const double solidus = m.thermal_materials[static_cast<std::size_t>(b.thermal_material)].solidus;
+    const int n = b.geometry.nodes;
+    for (int c = 0; c < b.num_cells(); ++c) {
+      bool solid = true;
+      for (int k = 0; k < n && solid; ++k) solid = m.T[static_cast<std::size_t>(b.cells_to_nodes[c * n + k])] <= solidus;
+      if (solid) return true;
+    }
+  }
+  return false;
+}
+
+void close_window(EnergyAudit& e, double mean_kinetic, bool shell, double time, long steps) {
+  const double stored = e.window_steps > 0 ? e.window_stored / e.window_steps : 0.0;
+  e.ke_se_ratio = shell && stored > 0.0 ? mean_kinetic / stored : 0.0;
+  e.ke_se.offer(e.ke_se_ratio, time, steps);
+  e.window_stored = 0.0;
+  e.window_steps = 0;
+  e.window_full = false;
+}
+
+AuditVerdict judge(const EnergyAudit& e, double ke_se_limit, double added_mass_limit) {
+  if (e.ke_se.value > ke_se_limit) return AuditVerdict::kinetic_energy;
+  if (e.added_mass.value > added_mass_limit) return AuditVerdict::added_mass;
+  return AuditVerdict::within;
+}
+
+const char* to_string(AuditVerdict v) {
+  switch (v) {
+    case AuditVerdict::within: return "";
+    case AuditVerdict::kinetic_energy: return "kinetic/strain energy ratio";
+    case AuditVerdict::added_mass: return "added-mass ratio";
+  }
+  return "?";
 }
 
 }  // namespace meniscus

@@ -15,7 +15,7 @@ void Simulation::rescale_masses() {
   // A growing schedule: scale for the step the schedule reaches by the next pass, so that the step follows the
   // schedule without a forced pass every step (the masses are heavier than needed by that small growth).
   const double now = target_dt();
-  const double target = std::max(now, tc.target_dt(time_ + tc.mass_scaling_interval * now));
+  const double target = tc.auto_step ? now : std::max(now, tc.target_dt(time_ + tc.mass_scaling_interval * now));
   // The nodes' own terms (penalty masses) first, then the cells; summed before momentum is conserved.
   m.mass_previous.swap(m.mass);
   std::fill(m.mass.begin(), m.mass.end(), 0.0);

@@ -65,6 +65,10 @@ std::string quoted_list(const std::vector<std::string>& items) {
 }  // namespace
 
 std::string RunSummary::to_json() const {
+  const auto peak = [](const AuditPeak& p, double limit) {
+    return fmt::format("{{ \"peak\": {:.6g}, \"time\": {:.9g}, \"step\": {}, \"limit\": {:.6g} }}", p.value, p.time,
+                       p.step, limit);
+  };
   return fmt::format(
       "{{\n"
       "  \"status\": \"{}\",\n"
@@ -73,13 +77,17 @@ std::string RunSummary::to_json() const {
       "  \"elements\": {},\n  \"nodes\": {},\n  \"dofs\": {},\n  \"ranks\": {},\n"
       "  \"ns_per_element_step\": {:.6g},\n  \"peak_rss_mb\": {:.6g},\n"
       "  \"max_kinetic_to_strain_energy_ratio\": {:.6g},\n  \"max_added_mass_ratio\": {:.6g},\n"
+      "  \"audit\": {{\n    \"within_limits\": {},\n    \"criterion\": \"{}\",\n"
+      "    \"kinetic_to_strain_energy_ratio\": {},\n    \"added_mass_ratio\": {}\n  }},\n"
       "  \"energy\": {{\n    \"kinetic_J\": {:.9g},\n    \"strain_J\": {:.9g},\n    \"hourglass_J\": {:.9g},\n"
       "    \"plastic_work_J\": {:.9g},\n    \"boundary_heat_J\": {:.9g},\n    \"stored_enthalpy_change_J\": {:.9g}\n  }},\n"
       "  \"warnings\": [{}]\n"
       "}}\n",
       status, run_id, steps, thermal_substeps, end_time, wall_s, elements, nodes, dofs, ranks, ns_per_element_step,
-      peak_rss_mb, energy.max_ke_se_ratio, energy.max_added_mass_ratio, energy.kinetic, energy.strain,
-      energy.hourglass, energy.plastic_work, energy.boundary_heat, energy.stored_enthalpy_change, quoted_list(warnings));
+      peak_rss_mb, energy.ke_se.value, energy.added_mass.value, audit == AuditVerdict::within ? "true" : "false",
+      to_string(audit), peak(energy.ke_se, ke_se_limit), peak(energy.added_mass, added_mass_limit), energy.kinetic,
+      energy.strain, energy.hourglass, energy.plastic_work, energy.boundary_heat, energy.stored_enthalpy_change,
+      quoted_list(warnings));
 }
 
 RunSummary Simulation::run(const RunOptions& opt) {
@@ -198,7 +206,6 @@ RunSummary Simulation::run(const RunOptions& opt) {
   const long steps0 = steps_;
   long last_progress_steps = steps_;
   double next_checkpoint = tc.checkpoint_every > 0.0 ? (std::floor(time_ / tc.checkpoint_every) + 1.0) * tc.checkpoint_every : unlimited;
-  bool warned_ratio = false;
   auto fill = [&](double wall) {
     sum.steps = steps_;
     sum.thermal_substeps = thermal_substeps_;
@@ -212,6 +219,9 @@ RunSummary Simulation::run(const RunOptions& opt) {
     sum.ns_per_element_step = run_steps > 0 ? wall * 1e9 / (static_cast<double>(run_steps) * sum.elements) : 0.0;
     sum.peak_rss_mb = comm_.max(peak_rss_mb());  // per rank: the largest
     sum.energy = energy_;
+    sum.ke_se_limit = tc.energy_ratio_warning;
+    sum.added_mass_limit = tc.added_mass_limit;
+    sum.audit = judge(energy_, tc.energy_ratio_warning, tc.added_mass_limit);
     sum.run_id = run_id_;
     sum.warnings = opt.warnings;
   };
@@ -252,14 +262,6 @@ RunSummary Simulation::run(const RunOptions& opt) {
         write_checkpoint(opt.output_dir / "checkpoint.bin");
         next_checkpoint += tc.checkpoint_every;
       }
-      if (!warned_ratio && energy_.max_ke_se_ratio > tc.energy_ratio_warning) {
-        warned_ratio = true;
-        if (root)
-          std::fprintf(stderr,
-                       "meniscus: warning: kinetic/strain energy ratio %.3g exceeds %.3g at t = %.6g s: inertia is "
-                       "no longer negligible; lower time.target_dt\n",
-                       energy_.max_ke_se_ratio, tc.energy_ratio_warning, time_);
-      }
       if (opt.progress && root && (steps_ & 63) == 0) {
         const auto now = clock::now();
         const double since = std::chrono::duration<double>(now - last_progress).count();
@@ -269,10 +271,9 @@ RunSummary Simulation::run(const RunOptions& opt) {
           const double eta = remaining_steps(tc, time_, end, dt_nominal_) * per_step;
           last_progress = now;
           last_progress_steps = steps_;
-          const double se = energy_.strain + energy_.plastic_work;
-          std::printf("  t %-10.5g s (%5.1f%%)  step %-9ld dt %.3e s [%s]  KE/SE %.2e  added mass %.3g  ETA %.0f s\n",
-                      time_, 100.0 * time_ / end, steps_, dt_prev_, to_string(control_),
-                      se > 0 ? energy_.kinetic / se : 0.0, energy_.added_mass_ratio, eta);
+          std::printf("  t %-10.5g s (%5.1f%%)  step %-9ld dt %.3e s [%s%s%s]  KE/SE %.2e  added mass %.3g  ETA %.0f s\n",
+                      time_, 100.0 * time_ / end, steps_, dt_prev_, to_string(control_), tc.auto_step ? ", auto: " : "",
+                      tc.auto_step ? to_string(auto_reason_) : "", energy_.ke_se_ratio, energy_.added_mass_ratio, eta);
           std::fflush(stdout);
         }
       }
@@ -298,10 +299,24 @@ RunSummary Simulation::run(const RunOptions& opt) {
     throw;
   }
   std::signal(SIGINT, previous_handler);
+  // A run that reached its end closes its last, partial audit window (a stopped one leaves it open for the
+  // restart, which then audits the steps an uninterrupted run would).
+  if (!sum.interrupted && !stopping_early && energy_.window_steps > 0) close_audit_window();
   fill(std::chrono::duration<double>(clock::now() - wall0).count());
   // An interrupted or stopped run ends with a frame of the state it stops in (the one its checkpoint holds).
   if ((sum.interrupted || stopping_early) && time_ != last_output_time) write_output();
   if (!sum.interrupted && stopping_early) sum.status = "stopped";  // at --stop-time, with a checkpoint
+  if (sum.status == "completed" && sum.audit != AuditVerdict::within) {
+    // Outside a limit the results are not the quasi-static solution the run claims: never "completed".
+    const AuditPeak& p = sum.audit == AuditVerdict::kinetic_energy ? energy_.ke_se : energy_.added_mass;
+    const double limit = sum.audit == AuditVerdict::kinetic_energy ? tc.energy_ratio_warning : tc.added_mass_limit;
+    const std::string what = fmt::format("{} {:.3g} above its limit {:.3g} at t = {:.6g} s (step {})",
+                                         to_string(sum.audit), p.value, limit, p.time, p.step);
+    sum.status = (tc.audit_fails_run ? "audit failed: " : "completed outside the audit's limits: ") + what;
+    if (root)
+      std::fprintf(stderr, "meniscus: %s: %s; inertia or added mass alters these results: lower time.target_dt "
+                   "or use target_dt = \"auto\"\n", tc.audit_fails_run ? "error" : "warning", what.c_str());
+  }
   if (!opt.output_dir.empty() && (sum.interrupted || opt.stop_time > 0.0 || tc.checkpoint_every > 0.0))
     write_checkpoint(opt.output_dir / "checkpoint.bin");
   if (writer) writer->close();

@@ -64,6 +64,7 @@ void Simulation::initialize() {
   for (std::size_t k = 0; k < m.blocks.size(); ++k) m.blocks[k].skip_liquid = skip[k];
   update_cells(0.0);  // restores the skipped cells' zero tangents
   commit_material_states(m);
+  if (tc.auto_step) auto_dt_ = tc.safety_factor * initial_limit_, auto_reason_ = AutoStepReason::natural_limit;
   if (tc.mass_scaling()) {
     rescale_masses();
     update_cells(0.0);  // the limit with the scaled densities
@@ -86,6 +87,9 @@ void Simulation::initialize() {
   time_ = 0.0;
   dt_prev_ = 0.0;
   steps_ = 0;
+  window_u0_ = m.u;
+  window_ez0_ = m.out_of_plane.strain;
+  window_t0_ = 0.0;
 }
 
 void Simulation::update_cells(double dt) {
@@ -96,7 +100,8 @@ void Simulation::update_cells(double dt) {
 }
 
 void Simulation::step(double t_land) {
-  const StepChoice choice = choose_step(deck_.time, time_, dt_prev_, limits(), t_land - time_);
+  const StepChoice choice = choose_step_to(deck_.time, deck_.time.mass_scaling() ? target_dt() : 0.0, dt_prev_,
+                                           limits(), t_land - time_);
   if (choice.refusal != StepRefusal::none) throw NumericalError(refusal_message(choice));
   if (choice.rescale_masses) {
     // Stiffness rose since the last scaling (cooling). a^n must use the new masses too, or a newly stiff cell
@@ -119,6 +124,10 @@ void Simulation::step(double t_land) {
   ++steps_;
   audit_energy();
   reduce_limits();
+  if (energy_.window_full) {
+    close_audit_window();
+    if (deck_.time.auto_step) choose_auto_step();
+  }
   if (deck_.time.mass_scaling() && ++steps_since_scaling_ >= deck_.time.mass_scaling_interval) {
     rescale_masses();
     accelerate(dt_nominal_);  // nodal masses changed: accelerations follow from the same forces
@@ -205,7 +214,8 @@ void Simulation::reduce_limits() {
 void Simulation::audit_energy() {
   const OutOfPlane& z = model_.out_of_plane;
   const double z_kinetic = z.active ? 0.5 * z.mass * z.rate * z.rate : 0.0;
-  switch (record_step(energy_, totals_, z_kinetic, enthalpy0_, steps_, time_, deck_.time.end_time, ke_checkpoint_)) {
+  switch (record_step(energy_, totals_, z_kinetic, enthalpy0_, steps_, time_, deck_.time.audit_window,
+                      ke_checkpoint_)) {
     case EnergyAlarm::none: return;
     case EnergyAlarm::non_finite: {
       std::ostringstream s;
@@ -224,6 +234,30 @@ void Simulation::audit_energy() {
       throw NumericalError(s.str());
     }
   }
+}
+
+void Simulation::close_audit_window() {
+  const Model& m = model_;
+  const double duration = time_ - window_t0_;
+  double ke = comm_.sum(mean_motion_kinetic(m.mass, m.u, window_u0_, dist_.owned_nodes, duration));
+  if (m.out_of_plane.active && duration > 0.0) {
+    const double rate = (m.out_of_plane.strain - window_ez0_) / duration;
+    ke += 0.5 * m.out_of_plane.mass * rate * rate;
+  }
+  const bool shell = comm_.max(any_solid_cell(m) ? 1.0 : 0.0) > 0.0;
+  close_window(energy_, ke, shell, time_, steps_);
+  window_u0_ = m.u;  // same size: no allocation
+  window_ez0_ = m.out_of_plane.strain;
+  window_t0_ = time_;
+}
+
+void Simulation::choose_auto_step() {
+  const AutoStep next = next_auto_step(
+      deck_.time, {auto_dt_, energy_.ke_se_ratio, energy_.added_mass_ratio, deck_.time.safety_factor * initial_limit_});
+  auto_dt_ = next.dt;
+  auto_reason_ = next.reason;
+  rescale_masses();  // the masses for the new step; the interval counts from here
+  accelerate(dt_nominal_);
 }
 
 std::string Simulation::refusal_message(const StepChoice& c) const {

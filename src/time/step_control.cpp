@@ -18,6 +18,11 @@ const char* to_string(StepControl control) {
 }
 
 StepChoice choose_step(const TimeControl& tc, double time, double dt_prev, const StepLimits& limits, double dt_max) {
+  return choose_step_to(tc, tc.mass_scaling() ? tc.target_dt(time) : 0.0, dt_prev, limits, dt_max);
+}
+
+StepChoice choose_step_to(const TimeControl& tc, double target, double dt_prev, const StepLimits& limits,
+                          double dt_max) {
   const double f = tc.safety_factor;
   StepChoice c;
   c.from_initial_limit = !std::isfinite(limits.mechanical);
@@ -33,7 +38,6 @@ StepChoice choose_step(const TimeControl& tc, double time, double dt_prev, const
     dt = tc.fixed_dt;
     c.control = StepControl::fixed;
   } else if (tc.mass_scaling()) {
-    const double target = tc.target_dt(time);
     if (target > dt_mech) {
       // Stiffness rose since the last scaling (cooling): rescale now rather than let the step shrink. The limit
       // scales with √ρ, which the new densities restore for every cell.
@@ -68,6 +72,31 @@ StepChoice choose_step(const TimeControl& tc, double time, double dt_prev, const
   }
   c.dt = dt;
   return c;
+}
+
+const char* to_string(AutoStepReason reason) {
+  switch (reason) {
+    case AutoStepReason::growth: return "growth";
+    case AutoStepReason::kinetic_energy: return "KE/SE";
+    case AutoStepReason::added_mass: return "added mass";
+    case AutoStepReason::natural_limit: return "natural limit";
+    case AutoStepReason::ceiling: return "a tenth of the run";
+  }
+  return "?";
+}
+
+AutoStep next_auto_step(const TimeControl& tc, const AutoStepInput& in) {
+  AutoStep s{in.dt * auto_growth, AutoStepReason::growth};
+  auto cap = [&](double ratio, double limit, AutoStepReason why) {
+    if (ratio <= 0.0) return;
+    const double dt = in.dt * std::max(auto_shrink, std::sqrt(auto_goal * limit / ratio));
+    if (dt < s.dt) s = {dt, why};
+  };
+  cap(in.ke_se_ratio, tc.energy_ratio_warning, AutoStepReason::kinetic_energy);
+  cap(in.added_mass_ratio, tc.added_mass_limit, AutoStepReason::added_mass);
+  if (s.dt > 0.1 * tc.end_time) s = {0.1 * tc.end_time, AutoStepReason::ceiling};
+  if (s.dt < in.natural_dt) s = {in.natural_dt, AutoStepReason::natural_limit};
+  return s;
 }
 
 }  // namespace meniscus

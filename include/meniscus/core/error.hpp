@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// Error types. Input errors (bad decks, bad meshes) exit with code 2; numerical failures with code 3.
+// Error types and exit codes. Input errors (bad decks, bad meshes) exit with code 2; numerical failures with
+// code 3; a run that ends with its energy audit outside a limit (solver/energy_audit.hpp) with code 5.
 #pragma once
 #include <stdexcept>
 #include <string>
@@ -20,5 +21,6 @@ class NumericalError : public std::runtime_error {
 
 inline constexpr int exit_input_error = 2;
 inline constexpr int exit_numerical_error = 3;
+inline constexpr int exit_audit_failure = 5;
 
 }  // namespace meniscus

@@ -43,7 +43,9 @@ struct RunSummary {
   int elements = 0, nodes = 0, dofs = 0, ranks = 1;
   long thermal_substeps = 0;
   bool interrupted = false;
-  std::string status = "completed";  ///< completed | interrupted | failed: <reason>
+  std::string status = "completed";  ///< completed | interrupted | stopped | audit failed | failed: <reason>
+  AuditVerdict audit = AuditVerdict::within;  ///< the audit's limit the run ended outside, if any
+  double ke_se_limit = 0.0, added_mass_limit = 0.0;
   EnergyAudit energy;
   std::string to_json() const;
 };
@@ -82,8 +84,11 @@ class Simulation {
   long steps() const { return steps_; }
   double last_dt() const { return dt_prev_; }
   double nominal_dt() const { return dt_nominal_; }  ///< the last step before any cut to land on an output
-  /// The mass-scaling target step now (time.target_dt, a constant or a schedule in simulated time).
-  double target_dt() const { return deck_.time.target_dt(time_); }
+  /// The mass-scaling target step now (time.target_dt: a constant, a schedule in simulated time, or the
+  /// automatic step).
+  double target_dt() const { return deck_.time.auto_step ? auto_dt_ : deck_.time.target_dt(time_); }
+  /// What set the automatic step last (target_dt = "auto").
+  AutoStepReason auto_step_reason() const { return auto_reason_; }
   const EnergyAudit& energy() const { return energy_; }
   const MechanicsSums& last_mechanics() const { return sums_; }
   const StableStep& mechanical_limit() const { return mech_limit_; }  ///< without safety factor
@@ -123,6 +128,8 @@ class Simulation {
   void reduce_step(double kinetic, double dt);
   void accelerate(double dt);
   void audit_energy();
+  void close_audit_window();  ///< KE_w of the window (collective), R_w, the next window from here
+  void choose_auto_step();    ///< after an audit window closes (target_dt = "auto")
   void reduce_limits();
   void rescale_masses();  ///< mass_scaling_pass.cpp
   double owned_enthalpy() const;
@@ -143,6 +150,11 @@ class Simulation {
   StepControl control_ = StepControl::target;            ///< what set the last step (progress lines)
   long steps_ = 0, steps_since_scaling_ = 0, thermal_substeps_ = 0;
   double enthalpy0_ = 0.0;
+  double auto_dt_ = 0.0;  ///< the automatic target step, s
+  std::vector<double> window_u0_;  ///< u at the start of the open audit window [node*3 + d]
+  double window_t0_ = 0.0;         ///< when the open audit window started, s
+  double window_ez0_ = 0.0;        ///< the out-of-plane strain then
+  AutoStepReason auto_reason_ = AutoStepReason::growth;
   double ke_checkpoint_ = 0.0;  ///< kinetic energy at the last multiple of 256 steps (runaway check)
   EnergyAudit energy_;
   MechanicsSums sums_;   ///< this rank's sums of the last update

@@ -10,6 +10,8 @@
 //                     exactly on it when it is within one step, in two equal steps when it is within two (no
 //                     sliver of a step before an output).
 //
+// target_dt = "auto" takes the target of next_auto_step in place of the deck's, otherwise the same rules.
+//
 // Until some cell is active (all liquid and skipped) the running mechanical limit is unlimited; the limit of
 // every cell evaluated as if active at t = 0 stands in for it.
 #pragma once
@@ -43,5 +45,39 @@ struct StepChoice {
 
 /// The step from `time` (the previous one `dt_prev`, 0 at the start), at most `dt_max` to the next landing.
 StepChoice choose_step(const TimeControl& tc, double time, double dt_prev, const StepLimits& limits, double dt_max);
+/// The same with the mass-scaling target given (the automatic one, or the deck's at `time`).
+StepChoice choose_step_to(const TimeControl& tc, double target, double dt_prev, const StepLimits& limits,
+                          double dt_max);
+
+// The automatic mass-scaled step (target_dt = "auto"), chosen again at every audit window (the mass-scaling
+// interval). At a quasi-static state the velocities are set by the load, not by the step, and the scaled masses
+// grow as Δt² (mechanics/mass_scaling.hpp), so both audited ratios scale as Δt²: the step that brings a ratio R
+// measured at Δt to a goal G is Δt √(G/R). The goal is a quarter of each limit (auto_goal): the window's ratio
+// is a mean over the steps of the window and the next window can be worse than the last. The step grows by at
+// most auto_growth a window, so that a shell that stiffens is audited before the step has outgrown it, and
+// shrinks by at most auto_shrink; it never falls below the natural limit f·Δt_mech (where nothing is scaled)
+// and never rises above a tenth of the run (the set-up's refusal).
+inline constexpr double auto_goal = 0.25, auto_growth = 1.25, auto_shrink = 0.25;
+
+/// What set the automatic step.
+enum class AutoStepReason { growth, kinetic_energy, added_mass, natural_limit, ceiling };
+/// "growth", "KE/SE", "added mass", "natural limit", "a tenth of the run".
+const char* to_string(AutoStepReason reason);
+
+/// The audit of the last window, as the automatic step sees it.
+struct AutoStepInput {
+  double dt = 0.0;                ///< the target of the window, s
+  double ke_se_ratio = 0.0;       ///< R_w (0 when the window held no stored energy)
+  double added_mass_ratio = 0.0;  ///< at the window's mass scaling
+  double natural_dt = 0.0;        ///< f·Δt_mech with the physical masses, s
+};
+
+struct AutoStep {
+  double dt = 0.0;
+  AutoStepReason reason = AutoStepReason::growth;
+};
+
+/// The next window's target step (pure).
+AutoStep next_auto_step(const TimeControl& tc, const AutoStepInput& in);
 
 }  // namespace meniscus
