@@ -5,7 +5,8 @@ add_executable(h5_steps h5_steps.cpp)
 target_link_libraries(h5_steps PRIVATE meniscus_io meniscus_warnings)
 
 find_program(MENISCUS_BASH bash REQUIRED)
-foreach(t bad_input check_writes_nothing restart sigint numerical_failure resolved_deck check_equals_run)
+foreach(t bad_input check_writes_nothing restart sigint numerical_failure resolved_deck check_equals_run
+          audit_exit)
   add_test(NAME cli_${t}
            COMMAND ${MENISCUS_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/test_${t}.sh $<TARGET_FILE:meniscus_cli>
                    $<TARGET_FILE:h5_steps> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/${t}.work)

@@ -3,7 +3,7 @@
 #     bash test_x.sh MENISCUS H5_STEPS SOURCE_DIR WORK_DIR
 # runs in a fresh WORK_DIR, records each failed expectation with `fail` (naming the file or case), and ends with
 # `finish`, which exits 1 if anything failed. Exit codes of the CLI: 0 ok, 2 bad input, 3 numerical failure,
-# 130 interrupted (src/core/error.hpp, apps/meniscus/main.cpp).
+# 5 audit outside its limits, 130 interrupted (include/meniscus/core/error.hpp, apps/meniscus/main.cpp).
 set -u
 MENISCUS=$1
 H5_STEPS=$2

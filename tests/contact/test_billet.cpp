@@ -24,9 +24,9 @@ TEST(Billet, ShortRunClosesTheHeatBalanceAndTheMoldCarriesTheFerrostaticLoad) {
   // The case on a coarser mesh (about 3000 cells) so that the test takes seconds, without taper: a tapering mold
   // also squeezes the slice tangentially (a force of the liquid's 0.01 MPa strength times the slice thickness),
   // which is not part of the ferrostatic balance checked here.
-  // The deck's end (17 s) is kept, so that the solver's KE/SE audit counts from 1 % of it (0.17 s) as in the real
-  // run; with time.end = 0.5 it would count from 5 ms, where the all-liquid slice holds next to no strain energy
-  // (0.68 at this step, 0.19 at 5e-5 s, 0.022 at 2.5e-5 s).
+  // The solver's KE/SE audit counts from the first fully solid cell (solver/energy_audit.hpp); on this mesh none
+  // is solid within 0.5 s (the shell is still mushy), so the bound below holds trivially here and the real run's
+  // audit is the one that matters (docs/theory.md, "Energy audit").
   const Case c = load_case(MENISCUS_SOURCE_DIR "/cases/billet.toml",
                            {"time.target_dt=1e-4", "mesh.parameters.h_t=1e-3", "mesh.parameters.h_mold=0.5e-3",
                             "mesh.parameters.h_liquid=1.2e-3", "contact[0].taper=0.0", "mesh.parameters.octant=0",
@@ -70,7 +70,7 @@ TEST(Billet, ShortRunClosesTheHeatBalanceAndTheMoldCarriesTheFerrostaticLoad) {
   // ... and that heat is the gap's (the sub-steps' forward-Euler sum against a trapezoid over whole steps).
   EXPECT_NEAR(e.boundary_heat, gap_heat, 0.01 * std::abs(gap_heat));
   // Quasi-static (paper: KE under 5 % of the strain energy), by the solver's own criterion.
-  EXPECT_LT(e.max_ke_se_ratio, 0.05);
+  EXPECT_LT(e.ke_se.value, 0.05);
   // Quasi-static balance in the mean: the mold's force equals the ferrostatic load on the slice plus the membrane
   // force the slice carries across its y = 0 symmetry cut (the inertia of the scaled masses is what remains).
   EXPECT_LT(std::abs(residual_sum / samples), 0.05 * load_sum / samples);
@@ -92,7 +92,7 @@ TEST(Billet, ShortRunClosesTheHeatBalanceAndTheMoldCarriesTheFerrostaticLoad) {
   EXPECT_LT(asym, 0.5) << "temperature asymmetry about the diagonal, °C";
   std::printf("billet 0.5 s: steps %ld, KE/(SE+Wp) max %.4f, residual %.2f N/m, contact -Fy %.2f, -Fx %.2f, "
               "load %.2f N/m, heat %.1f J/m (gap quadrature %.1f), asym %.3g C, face shell %.3f mm\n",
-              s.steps(), e.max_ke_se_ratio, residual_sum / samples, -fy_sum / samples, -fx_sum / samples,
+              s.steps(), e.ke_se.value, residual_sum / samples, -fy_sum / samples, -fx_sum / samples,
               load_sum / samples, e.boundary_heat, gap_heat, asym,
               1e3 * test::isotherm_depth(m, test::symmetry_line(m, 0), m.thermal_materials[0].solidus));
 }

@@ -162,6 +162,13 @@ TEST(ParseDeck, OmittedKeysTakeTheStructDefaults) {
   EXPECT_EQ(d.time.energy_ratio_warning, t0.energy_ratio_warning);
   EXPECT_EQ(d.time.checkpoint_every, t0.checkpoint_every);
   EXPECT_EQ(d.time.progress_interval, t0.progress_interval);
+  EXPECT_EQ(d.time.auto_step, t0.auto_step);
+  EXPECT_EQ(d.time.audit_window, t0.audit_window);
+  EXPECT_EQ(d.time.added_mass_limit, t0.added_mass_limit);
+  EXPECT_EQ(d.time.audit_fails_run, t0.audit_fails_run);
+  const auto time_default = [](const char* key) { return std::stod(std::string(find_key(key)->default_toml)); };
+  EXPECT_EQ(time_default("time.audit_window"), t0.audit_window);
+  EXPECT_EQ(time_default("time.added_mass_limit"), t0.added_mass_limit);
   const OutputConfig o0{};
   EXPECT_EQ(d.output.interval, o0.interval);
   EXPECT_EQ(d.output.times, o0.times);
@@ -176,6 +183,16 @@ TEST(ParseDeck, OmittedKeysTakeTheStructDefaults) {
   EXPECT_EQ(schema_default("material.*.ferrite_switch"), s0.ferrite_switch);
   EXPECT_EQ(d.initial.temperature, 1495.0);
   EXPECT_EQ(schema_default("initial.temperature"), InitialConditions{}.temperature);
+}
+
+TEST(ParseDeck, TargetStepAutoAndTheAuditSwitch) {
+  const Deck d = parse_deck(good("minimal.toml"), {"time.target_dt=auto", "time.audit=warn", "time.audit_window=200"});
+  EXPECT_TRUE(d.time.auto_step);
+  EXPECT_TRUE(d.time.mass_scaling());
+  EXPECT_FALSE(d.time.audit_fails_run);
+  EXPECT_EQ(d.time.audit_window, 200);
+  const std::string msg = message_of([] { parse_deck(good("minimal.toml"), {"time.audit=maybe"}); });
+  EXPECT_NE(msg.find("time.audit"), std::string::npos) << msg;
 }
 
 TEST(ParseDeck, OverridesReplaceDeckValuesBeforeValidation) {

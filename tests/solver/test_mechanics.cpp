@@ -116,7 +116,7 @@ TEST(Mechanics, FreeBodyHeatedUniformlyExpandsWithoutStress) {
     for (int i = 0; i < m.num_nodes; ++i)
       if (std::abs(m.x[i * 3] - 0.08) < 1e-12) ux_end = m.u[i * 3];
     std::printf("%dD free expansion: max |sigma| %.3g Pa (scale %.3g), ux(L) %.6g (exact %.6g), KE/SE max %.3g\n", dim,
-                max_stress, sigma_scale, ux_end, strain * 0.08, sim.energy().max_ke_se_ratio);
+                max_stress, sigma_scale, ux_end, strain * 0.08, sim.energy().ke_se.value);
     EXPECT_LT(max_stress, 2e-3 * sigma_scale);
     EXPECT_NEAR(ux_end, strain * 0.08, 2e-3 * strain * 0.08);
     if (dim == 2) {
@@ -229,7 +229,7 @@ TEST(Mechanics, ScheduledTargetStepIsFollowedAndKeepsTheQuasiStaticAnswer) {
   EXPECT_NEAR(steps, std::log(4.0) / 7.5e-4 + 1500, 3);
   const double expect = -sm.youngs_modulus * sm.expansion * 50.0;
   for (int c = 0; c < 4; ++c) EXPECT_NEAR(cell_stress(sim.model())[c * 6], expect, 5e-3 * std::abs(expect)) << c;
-  EXPECT_LT(sim.energy().max_ke_se_ratio, 0.05);
+  EXPECT_LT(sim.energy().ke_se.value, 0.05);
 }
 
 namespace {

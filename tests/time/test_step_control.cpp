@@ -3,6 +3,8 @@
 // the limits made up so that the expected step is known by hand.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "meniscus/model/stable_step.hpp"
 #include "meniscus/time/step_control.hpp"
 
@@ -96,6 +98,59 @@ TEST(StepControl, AnOutputWithinTwoStepsIsReachedInTwoEqualSteps) {
   EXPECT_EQ(second.control, StepControl::landing);
   EXPECT_DOUBLE_EQ(second.dt, to_go - first.dt);
   EXPECT_GT(second.dt, 0.49e-4);
+}
+
+// The automatic step: both audited ratios scale as Δt², so a ratio R at Δt maps to Δt √(G/R) for the goal G (a
+// quarter of the limit); growth and shrinking per window are bounded, the natural limit is a floor and a tenth of
+// the run a ceiling.
+TEST(AutoStep, AQuietWindowGrowsTheStepByTheBoundedFactor) {
+  TimeControl tc = control();
+  tc.auto_step = true;
+  const AutoStep s = next_auto_step(tc, {1e-4, 1e-6, 1e3, 1e-8});
+  EXPECT_EQ(s.reason, AutoStepReason::growth);
+  EXPECT_DOUBLE_EQ(s.dt, 1e-4 * auto_growth);
+  // A window without stored energy (all liquid) has no ratio: growth alone.
+  EXPECT_DOUBLE_EQ(next_auto_step(tc, {1e-4, 0.0, 0.0, 1e-8}).dt, 1e-4 * auto_growth);
+}
+
+TEST(AutoStep, TheKineticEnergyRatioSetsTheStepThatReachesItsGoal) {
+  TimeControl tc = control();
+  tc.auto_step = true;
+  tc.energy_ratio_warning = 0.05;
+  // R = 0.05 at 1e-4 s: the goal 0.0125 needs Δt² four times smaller, Δt halved.
+  const AutoStep s = next_auto_step(tc, {1e-4, 0.05, 1e3, 1e-8});
+  EXPECT_EQ(s.reason, AutoStepReason::kinetic_energy);
+  EXPECT_NEAR(s.dt, 0.5e-4, 1e-18);
+  // Slightly below the goal: it grows to reach it (√(0.0125/0.01) = 1.118 < 1.25).
+  EXPECT_NEAR(next_auto_step(tc, {1e-4, 0.01, 1e3, 1e-8}).dt, 1e-4 * std::sqrt(1.25), 1e-18);
+  // Far above: shrinks by at most auto_shrink in one window.
+  EXPECT_DOUBLE_EQ(next_auto_step(tc, {1e-4, 100.0, 1e3, 1e-8}).dt, 1e-4 * auto_shrink);
+}
+
+TEST(AutoStep, TheAddedMassLimitCapsTheStepAndTheFloorAndCeilingHold) {
+  TimeControl tc = control();
+  tc.auto_step = true;
+  tc.end_time = 1.0;
+  tc.added_mass_limit = 1e8;
+  // 1e8 at 1e-4 s: the goal 2.5e7 halves the step, below what the KE/SE ratio asks.
+  const AutoStep s = next_auto_step(tc, {1e-4, 0.001, 1e8, 1e-8});
+  EXPECT_EQ(s.reason, AutoStepReason::added_mass);
+  EXPECT_NEAR(s.dt, 0.5e-4, 1e-18);
+  // Never below the natural step (nothing is scaled there), never above a tenth of the run.
+  const AutoStep floor = next_auto_step(tc, {1e-4, 100.0, 1e3, 0.9e-4});
+  EXPECT_EQ(floor.reason, AutoStepReason::natural_limit);
+  EXPECT_DOUBLE_EQ(floor.dt, 0.9e-4);
+  const AutoStep ceiling = next_auto_step(tc, {0.09, 0.0, 0.0, 1e-8});
+  EXPECT_EQ(ceiling.reason, AutoStepReason::ceiling);
+  EXPECT_DOUBLE_EQ(ceiling.dt, 0.1);
+}
+
+TEST(AutoStep, TheStepChoiceTakesTheGivenTarget) {
+  TimeControl tc = control();
+  tc.auto_step = true;
+  const StepChoice c = choose_step_to(tc, 3e-5, 1e-5, {1e-6, 1e-6, 1.0}, unlimited);
+  EXPECT_TRUE(c.rescale_masses);
+  EXPECT_DOUBLE_EQ(c.dt, 3e-5);
 }
 
 }  // namespace

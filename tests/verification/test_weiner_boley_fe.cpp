@@ -42,6 +42,7 @@ struct CaseResult {
   double wall_s = 0.0;
   long steps = 0;
   double max_ke_se = 0.0;
+  double max_added_mass = 0.0;
 };
 
 constexpr double kOutputTimes[] = {5.0, 21.0};
@@ -75,8 +76,8 @@ Profile capture(const Simulation& sim, const Mesh& mesh) {
   return p;
 }
 
-CaseResult run_case(const std::string& deck) {
-  const Case c = load_case(std::string(MENISCUS_SOURCE_DIR) + "/cases/" + deck);
+CaseResult run_case(const std::string& deck, const std::vector<std::string>& overrides = {}) {
+  const Case c = load_case(std::string(MENISCUS_SOURCE_DIR) + "/cases/" + deck, overrides);
   Simulation sim(c.deck, c.mesh, Communicator::world());
   sim.initialize();
   CaseResult r;
@@ -85,7 +86,8 @@ CaseResult run_case(const std::string& deck) {
     r.profiles.push_back(capture(sim, c.mesh));
   }
   r.steps = sim.steps();
-  r.max_ke_se = sim.energy().max_ke_se_ratio;
+  r.max_ke_se = sim.energy().ke_se.value;
+  r.max_added_mass = sim.energy().added_mass.value;
   return r;
 }
 
@@ -110,17 +112,21 @@ class WeinerBoleyFe : public ::testing::Test {
   static void SetUpTestSuite() {
     two_d_ = new CaseResult(run_case("weiner_boley_2d.toml"));
     three_d_ = new CaseResult(run_case("weiner_boley_3d.toml"));
+    auto_ = new CaseResult(run_case("weiner_boley_2d.toml", {"time.target_dt=auto"}));
   }
   static void TearDownTestSuite() {
     delete two_d_;
     delete three_d_;
+    delete auto_;
   }
   static CaseResult* two_d_;
   static CaseResult* three_d_;
+  static CaseResult* auto_;  ///< the 2D case with target_dt = "auto"
   const WeinerBoley ref_{};
 };
 CaseResult* WeinerBoleyFe::two_d_ = nullptr;
 CaseResult* WeinerBoleyFe::three_d_ = nullptr;
+CaseResult* WeinerBoleyFe::auto_ = nullptr;
 
 void expect_temperature(const WeinerBoley& ref, const Profile& p, const char* name) {
   const double s = ref.front_position(p.t);
@@ -180,6 +186,21 @@ TEST_F(WeinerBoleyFe, TiedHexSliceStressMatchesReference) {
   for (const Profile& p : three_d_->profiles) {
     expect_stress(ref_, p, p.sy, "3D sigma_y");
     expect_stress(ref_, p, p.sz, "3D sigma_z");
+  }
+}
+
+// The automatic step meets the same criteria against the reference, with its audit inside the limits, in fewer
+// steps than the deck's verified 1e-4 s (210 000).
+TEST_F(WeinerBoleyFe, AutomaticStepMeetsTheSameCriteria) {
+  std::printf("2D auto: %ld steps, max KE/SE %.4f, max added mass %.3g\n", auto_->steps, auto_->max_ke_se,
+              auto_->max_added_mass);
+  EXPECT_LT(auto_->max_ke_se, 0.05);
+  EXPECT_LT(auto_->max_added_mass, 1e9);
+  EXPECT_LT(auto_->steps, two_d_->steps);
+  for (const Profile& p : auto_->profiles) {
+    expect_temperature(ref_, p, "2D auto");
+    expect_stress(ref_, p, p.sy, "2D auto sigma_y");
+    expect_stress(ref_, p, p.sz, "2D auto sigma_z");
   }
 }
 
