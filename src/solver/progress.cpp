@@ -21,7 +21,7 @@ double steps_on_piece(double s0, double s1, double dt0, double dt1) {
 double remaining_steps(const TimeControl& tc, double t, double end, double dt_now) {
   if (end <= t) return 0.0;
   if (!tc.mass_scaling() || tc.target_dt.is_constant()) {
-    const double dt = tc.mass_scaling() ? tc.target_dt(t) : dt_now;
+    const double dt = tc.mass_scaling() && !tc.auto_step ? tc.target_dt(t) : dt_now;
     return dt > 0.0 ? (end - t) / dt : 0.0;
   }
   // Break points of the schedule inside (t, end), then the exact integral on every linear piece.

@@ -33,6 +33,10 @@ TEST(Progress, RemainingStepsFollowTheSchedule) {
   TimeControl fixed;
   EXPECT_DOUBLE_EQ(remaining_steps(fixed, 2.0, 7.0, 1e-3), 5000.0);
   EXPECT_EQ(remaining_steps(fixed, 7.0, 7.0, 1e-3), 0.0);
+  // Nor is there a schedule to follow with the automatic step.
+  TimeControl automatic;
+  automatic.auto_step = true;
+  EXPECT_DOUBLE_EQ(remaining_steps(automatic, 2.0, 7.0, 1e-3), 5000.0);
 }
 
 }  // namespace

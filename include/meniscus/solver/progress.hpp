@@ -2,7 +2,7 @@
 // The progress line's time to go. A run's steps are not evenly spread over simulated time: a target_dt schedule
 // grows the step tenfold as the shell forms (the billet's 35 → 400 µs), so "elapsed × remaining / done" in
 // simulated time overestimates the rest by as much. The remaining work is counted in steps instead,
-//   N_rest = ∫_t^end ds / Δt(s),   Δt(s) = target_dt(s) with mass scaling, the current step otherwise,
+//   N_rest = ∫_t^end ds / Δt(s),   Δt(s) = target_dt(s) with a target (not "auto"), the current step otherwise,
 // and the time to go is N_rest times the wall time per step measured over the last progress interval.
 #pragma once
 #include "meniscus/input/deck.hpp"
