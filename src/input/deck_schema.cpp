@@ -312,8 +312,11 @@ constexpr KeyDescriptor schema[] = {
   {"time.target_dt", K::time_table, N::optional, "0.0", "s", non_negative, "",
    "When > 0, variable mass scaling raises nodal masses so that the mechanical step reaches this. A table "
    "`{ t = [...], value = [...] }` (linear in simulated time, all values > 0) lets the step grow as the solid "
-   "takes over, e.g. small while a nearly all-liquid slice holds no strain energy (see docs/billet.md). A target "
-   "above a tenth of time.end is refused (inertia would set the stresses)."},
+   "takes over, e.g. small while a nearly all-liquid slice holds no strain energy (see docs/billet.md). "
+   "`\"auto\"`: mass scaling with the largest step that keeps the energy audit (energy_ratio_warning, "
+   "added_mass_limit) within its limits, chosen again every mass_scaling_interval steps as the shell forms "
+   "(docs/theory.md, \"The automatic step\"). A target above a tenth of time.end is refused (inertia would set "
+   "the stresses)."},
   {"time.fixed_dt", K::real, N::optional, "0.0", "s", non_negative, "",
    "When > 0, forces this step without mass scaling; refused above the stable limit. Exclusive with target_dt."},
   {"time.mass_scaling_interval", K::integer, N::optional, "100", "steps", at_least(1), "",
@@ -325,16 +328,29 @@ constexpr KeyDescriptor schema[] = {
   {"time.bulk_viscosity", K::real, N::optional, "0.06", "", non_negative, "",
    "Linear bulk viscosity coefficient (damps volumetric ringing)."},
   {"time.energy_ratio_warning", K::real, N::optional, "0.05", "", positive, "",
-   "Warn when kinetic / strain energy exceeds this (the paper keeps it below 5 %)."},
+   "The energy audit's limit on the kinetic / stored energy ratio KE/(SE + W_p), the kinetic energy of the mean "
+   "motion over windows of audit_window steps, from the first step (the paper keeps it below 5 %)."},
   {"time.reference_motion", K::choice, N::optional, "\"rest\"", "", any, "rest|mold",
    "The quasi-static motion that mass scaling and the energy audit are taken relative to. `rest`: none (the "
-   "audit's KE is ½ Σ m v²). "
+   "step's KE is ½ Σ m v²). "
    "`mold`: at every node the velocity of the nearest mold surface point. A mold that pushes the strand sideways "
    "(a funnel: 2.7 mm/s at the centreline) carries it in a steady motion without acceleration, hence without "
    "inertial error, whose kinetic energy with scaled masses is nevertheless many times the strain energy; with "
    "`mold` the strand starts with that velocity (instead of being struck by the mold at t = 0), mass added by "
-   "scaling moves with it, and the audit's KE is that of the unsteady motion, ½ Σ m (v − v̄)² with v̄ the mean "
-   "velocity over the previous mass-scaling interval (docs/theory.md)."},
+   "scaling moves with it, the step's KE is that of the unsteady motion, ½ Σ m (v − v̄)² with v̄ the mean "
+   "velocity over the previous mass-scaling interval, and the audit's window motion is taken relative to the "
+   "mold's (docs/theory.md)."},
+  {"time.audit_window", K::integer, N::optional, "1000", "steps", at_least(1), "",
+   "Steps per window of the energy audit: long against the ringing of a freshly solidified cell or of the "
+   "slice on its supports (tens to hundreds of steps, whatever the step), whose to-and-fro motion the window's "
+   "mean velocity leaves out. With target_dt = \"auto\" the step is chosen again at the end of each window."},
+  {"time.added_mass_limit", K::real, N::optional, "1e9", "", positive, "",
+   "The energy audit's limit on the added-mass ratio (Σm_s − Σm)/Σm. The verified cases run at 1e6-1e8 "
+   "(docs/theory.md); beyond this limit nothing is verified."},
+  {"time.audit", K::choice, N::optional, "\"fail\"", "", any, "fail|warn",
+   "A run that ends with an audit peak above its limit: `fail` exits with code 5 (status \"audit failed\"), "
+   "`warn` exits 0 with status \"completed outside the audit's limits\". Either way summary.json names the "
+   "criterion, its peak and when it happened."},
   {"time.initial_dt", K::real, N::optional, "1.0e-4", "s", positive, "",
    "First step of the implicit method."},
   {"time.min_dt", K::real, N::optional, "1.0e-7", "s", positive, "",
@@ -478,7 +494,8 @@ constexpr MethodKey method_keys[] = {
     {"time.target_dt", KeyMethod::explicit_only},       {"time.fixed_dt", KeyMethod::explicit_only},
     {"time.mass_scaling_interval", KeyMethod::explicit_only}, {"time.safety_factor", KeyMethod::explicit_only},
     {"time.thermal_subcycling", KeyMethod::explicit_only}, {"time.bulk_viscosity", KeyMethod::explicit_only},
-    {"time.energy_ratio_warning", KeyMethod::explicit_only},
+    {"time.energy_ratio_warning", KeyMethod::explicit_only}, {"time.audit_window", KeyMethod::explicit_only},
+    {"time.added_mass_limit", KeyMethod::explicit_only},     {"time.audit", KeyMethod::explicit_only},
     {"parallel.solid_cell_weight", KeyMethod::explicit_only}, {"parallel.rebalance_interval", KeyMethod::explicit_only},
     // The implicit contact works on polylines only (at one depth); mass scaling has no reference motion there.
     {"time.reference_motion", KeyMethod::explicit_only},

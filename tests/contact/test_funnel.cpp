@@ -58,16 +58,16 @@ TEST(Funnel, ShortRunClosesTheHeatBalanceStaysQuasiStaticAndFollowsTheMold) {
   EXPECT_NEAR(e.stored_enthalpy_change, e.boundary_heat, 1e-9 * std::abs(e.boundary_heat));
   EXPECT_LT(e.boundary_heat, 0.0);
   EXPECT_NEAR(e.boundary_heat, gap_heat, 0.01 * std::abs(gap_heat));
-  EXPECT_LT(e.max_ke_se_ratio, 0.05);
+  EXPECT_LT(e.ke_se.value, 0.05);
   // eq. 31: the centreline moves with V_c (d_CLT − d_NF)/L_f towards the strand.
   const double v31 = -vc * f.crown / f.funnel_length;
   EXPECT_NEAR(vy / samples, v31, 0.01 * std::abs(v31));
   // Quasi-static in the mean: the mold, the ferrostatic load and the reaction on y = 0 balance; what remains is the
   // inertia of the scaled masses (27 % of the load at a 100 µs step on this mesh, 0.8 % at the case's 50 µs).
   EXPECT_LT(std::abs(residual), 0.05 * load);
-  std::printf("funnel 0.2 s: %d cells, steps %ld, KE/(SE+Wp) max %.4f, heat %.1f J/m (gap quadrature %.1f), "
+  std::printf("funnel 0.2 s: %d cells, steps %ld, audit KE/(SE+Wp) peak %.4f, heat %.1f J/m (gap quadrature %.1f), "
               "centre v_y %.4f mm/s (eq. 31: %.4f), y residual %.3g of the ferrostatic load\n",
-              m.num_cells, s.steps(), e.max_ke_se_ratio, e.boundary_heat, gap_heat, 1e3 * vy / samples, 1e3 * v31,
+              m.num_cells, s.steps(), e.ke_se.value, e.boundary_heat, gap_heat, 1e3 * vy / samples, 1e3 * v31,
               residual / load);
 }
 

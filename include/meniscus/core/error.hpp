@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
-// Error types. Input errors (bad decks, bad meshes) exit with code 2; numerical failures with code 3; output that
-// could not be written (disk full, I/O error) with code 4.
+// Error types and exit codes. Input errors (bad decks, bad meshes) exit with code 2; numerical failures with
+// code 3; output that could not be written (disk full, I/O error) with code 4; a run that ends with its energy
+// audit outside a limit (solver/energy_audit.hpp) with code 5.
 #pragma once
 #include <stdexcept>
 #include <string>
@@ -29,5 +30,6 @@ class OutputError : public std::runtime_error {
 inline constexpr int exit_input_error = 2;
 inline constexpr int exit_numerical_error = 3;
 inline constexpr int exit_output_error = 4;
+inline constexpr int exit_audit_failure = 5;
 
 }  // namespace meniscus
