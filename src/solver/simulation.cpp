@@ -125,8 +125,7 @@ void Simulation::step(double t_land) {
     accelerate(target_dt());
   }
   const double dt = choice.dt;
-  dt_nominal_ = choice.nominal;
-  control_ = choice.control;
+  dt_nominal_ = choice.nominal, control_ = choice.control;
   apply_kinematic_bcs(model_, time_, dt);
   const double kinetic = kick_and_drift(model_, dt_prev_, dt);
   advance_temperatures(dt);
@@ -135,10 +134,13 @@ void Simulation::step(double t_land) {
   accelerate(dt_nominal_);
   commit_material_states(model_);
   time_ = choice.control == StepControl::landing ? t_land : time_ + dt;
-  dt_prev_ = dt;
-  ++steps_;
+  dt_prev_ = dt, ++steps_;
   audit_energy();
   reduce_limits();
+  periodic_passes();
+}
+
+void Simulation::periodic_passes() {
   if (energy_.window_full) {
     close_audit_window();
     if (deck_.time.auto_step) choose_auto_step();
@@ -282,8 +284,7 @@ std::string Simulation::refusal_message(const StepChoice& c) const {
   s << "fixed_dt = " << deck_.time.fixed_dt << " s exceeds the ";
   if (c.refusal == StepRefusal::above_mechanical_limit) {
     const double limit = c.from_initial_limit ? initial_limit_ : mech_limit_.dt;
-    s << "mechanical stability limit (eqs. 23-24) " << c.refused_limit << " s (= " << f << " x " << limit
-      << " s) set by "
+    s << "mechanical stability limit (eqs. 23-24) " << c.refused_limit << " s (= " << f << " x " << limit << " s) set by "
       << (c.from_initial_limit ? describe_limit(comm_, model_, initial_local_, initial_limit_) +
                                      " (evaluated as if active: every cell is still liquid)"
                                : describe_limit(comm_, model_, mech_local_, mech_limit_.dt))

@@ -11,7 +11,8 @@
 //   compute_forces              loads, contact, the material update at u^{n+1}, T^{n+1} and −f_int
 //   reduce_step                 the step's one SUM reduction (solver/step_sums.hpp)
 //   compute_accelerations       a = f/m, ties, the out-of-plane DOF (mechanics/nodal_update.hpp)
-//   commit_material_states, audit_energy, reduce_limits (the one MIN reduction), rescale_masses every so often.
+//   commit_material_states, audit_energy, reduce_limits (the one MIN reduction), periodic_passes (the audit window
+//   and the automatic step, mass scaling every so often).
 // Every nodal sum passes through the NodalExchange, overlapped with the exchange when partitioned, in the one
 // order that gives any rank count the serial bits.
 #pragma once
@@ -144,6 +145,8 @@ class Simulation {
   void audit_energy();
   void close_audit_window();  ///< KE_w of the window (collective), R_w, the next window from here
   void choose_auto_step();    ///< after an audit window closes (target_dt = "auto")
+  /// The passes due every so many steps: the audit window (and the automatic step), the mass scaling.
+  void periodic_passes();
   void reduce_limits();
   void rescale_masses();  ///< mass_scaling_pass.cpp
   double owned_enthalpy() const;
