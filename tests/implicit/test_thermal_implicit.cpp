@@ -11,8 +11,6 @@
 //    stays within a few kelvin of the explicit run; the heat balance with convection, flux and a fixed temperature
 //    closes to round-off.
 #include <gtest/gtest.h>
-#include <gsl/gsl_errno.h>
-#include <gsl/gsl_roots.h>
 
 #include <algorithm>
 #include <cmath>
@@ -21,6 +19,7 @@
 #include <vector>
 
 #include "implicit/implicit_models.hpp"
+#include "support/neumann.hpp"
 #include "meniscus/implicit/thermal_implicit.hpp"
 #include "meniscus/solver/simulation.hpp"
 #include "meniscus/thermal/heat_conduction.hpp"
@@ -108,25 +107,6 @@ double max_difference(const std::vector<double>& a, const std::vector<double>& b
   return d;
 }
 
-double neumann_lambda(double stefan) {  // λ e^{λ²} erf(λ) = St/√π
-  struct P { double st; } p{stefan};
-  gsl_function F;
-  F.function = [](double l, void* v) {
-    return l * std::exp(l * l) * std::erf(l) - static_cast<P*>(v)->st / std::sqrt(M_PI);
-  };
-  F.params = &p;
-  gsl_root_fsolver* s = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
-  gsl_root_fsolver_set(s, &F, 1e-6, 5.0);
-  double r = 0.0;
-  for (int i = 0; i < 200; ++i) {
-    gsl_root_fsolver_iterate(s);
-    r = gsl_root_fsolver_root(s);
-    if (gsl_root_test_interval(gsl_root_fsolver_x_lower(s), gsl_root_fsolver_x_upper(s), 0, 1e-14) == GSL_SUCCESS) break;
-  }
-  gsl_root_fsolver_free(s);
-  return r;
-}
-
 }  // namespace
 
 TEST(ThermalImplicit, JacobianMatchesFiniteDifferencesOfTheResidual) {
@@ -196,7 +176,7 @@ TEST(ThermalImplicit, StefanProblemWithATenthOfAKelvinMushyRange) {
   const Mesh mesh = strip(120, h);
   const std::vector<double> T_explicit = run_explicit(deck, mesh, t_end);
   const double alpha = sm.conductivity / (sm.density * sm.specific_heat);
-  const double lambda = neumann_lambda(sm.specific_heat * (Tm - Ts) / sm.latent_heat);
+  const double lambda = test::neumann_lambda(sm.specific_heat * (Tm - Ts) / sm.latent_heat);
   const double s_exact = 2 * lambda * std::sqrt(alpha * t_end);
   const double dt_explicit = sm.density * sm.specific_heat * h * h / (2 * sm.conductivity);
   for (double dt : {0.01, 0.05, 0.25}) {

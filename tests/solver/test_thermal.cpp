@@ -4,14 +4,13 @@
 //    observed convergence order under refinement;
 //  - one-phase Stefan problem against the Neumann front s = 2λ√(αt), λ e^{λ²} erf λ = St/√π;
 //  - enthalpy balance: heat in through the boundary equals the change of stored enthalpy to round-off.
-#include <gsl/gsl_errno.h>
-#include <gsl/gsl_roots.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "meniscus/mesh/structured_mesh.hpp"
 #include "meniscus/solver/simulation.hpp"
+#include "support/neumann.hpp"
 #include "support/test_decks.hpp"
 
 using namespace meniscus;
@@ -80,30 +79,6 @@ TEST(Thermal, SemiInfiniteSlabMatchesErfWithSecondOrderConvergence) {
   EXPECT_GT(rate2, 1.7);    // second order in h (Δt ∝ h², so first order in Δt is second order in h)
 }
 
-namespace {
-
-double neumann_lambda(double stefan) {
-  // λ e^{λ²} erf(λ) = St/√π
-  struct P { double st; } p{stefan};
-  gsl_function F;
-  F.function = [](double l, void* v) {
-    return l * std::exp(l * l) * std::erf(l) - static_cast<P*>(v)->st / std::sqrt(M_PI);
-  };
-  F.params = &p;
-  gsl_root_fsolver* s = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
-  gsl_root_fsolver_set(s, &F, 1e-6, 5.0);
-  double r = 0.0;
-  for (int i = 0; i < 200; ++i) {
-    gsl_root_fsolver_iterate(s);
-    r = gsl_root_fsolver_root(s);
-    if (gsl_root_test_interval(gsl_root_fsolver_x_lower(s), gsl_root_fsolver_x_upper(s), 0, 1e-14) == GSL_SUCCESS) break;
-  }
-  gsl_root_fsolver_free(s);
-  return r;
-}
-
-}  // namespace
-
 TEST(Thermal, OnePhaseStefanFrontFollowsNeumann) {
   // Liquid at its melting point (0.1 K mushy range), surface quenched 500 K below: the enthalpy method must
   // track the front without resolving the mushy range in time.
@@ -122,7 +97,7 @@ TEST(Thermal, OnePhaseStefanFrontFollowsNeumann) {
   sim.initialize();
   while (sim.time() < t_end * (1 - 1e-14)) sim.step(t_end);
   const double alpha = sm.conductivity / (sm.density * sm.specific_heat);
-  const double lambda = neumann_lambda(sm.specific_heat * (Tm - Ts) / sm.latent_heat);
+  const double lambda = test::neumann_lambda(sm.specific_heat * (Tm - Ts) / sm.latent_heat);
   const double s_exact = 2 * lambda * std::sqrt(alpha * t_end);
   // Front: where the bottom row of nodes crosses Tm.
   const Model& m = sim.model();
