@@ -30,16 +30,27 @@ def main():
     out = sys.argv[2] if len(sys.argv) > 2 else os.path.join(ROOT, "results", "billet_halving")
     extra = sys.argv[3:]
     log, a, cpu_a = run(exe, os.path.join(out, "case"), extra)
-    # The resolved deck at the top of the log gives the schedule: target_dt = { t = [...], value = [...] } or a number.
-    line = next(l for l in log.splitlines() if l.startswith("target_dt"))
+    # The resolved deck of the run gives the schedule: target_dt = { t = [...], value = [...] }, a number or "auto".
+    with open(os.path.join(out, "case", "deck.resolved.toml")) as f:
+        resolved = f.read().splitlines()
+
+    def key(name):
+        return next(l for l in resolved if l.startswith(name + " ")).split("=", 1)[1].split("#")[0].strip()
+
+    line = key("target_dt")
     m = re.search(r"\{\s*t\s*=\s*\[([^\]]*)\],\s*value\s*=\s*\[([^\]]*)\]", line)
     if m:
         ts = m.group(1).replace(" ", "")
         vs = ",".join(repr(0.5 * float(v)) for v in m.group(2).split(","))
-        halved = f"time.target_dt={{t=[{ts}],value=[{vs}]}}"
+        halved = [f"time.target_dt={{t=[{ts}],value=[{vs}]}}"]
+    elif line.strip('"') == "auto":
+        # The automatic step brings each audited ratio (∝ Δt²) to a fraction of its limit: a quarter of both
+        # limits halves every step the goal sets.
+        halved = [f"time.energy_ratio_warning={0.25 * float(key('energy_ratio_warning'))!r}",
+                  f"time.added_mass_limit={0.25 * float(key('added_mass_limit'))!r}"]
     else:
-        halved = f"time.target_dt={0.5 * float(line.split('=')[1].split()[0])!r}"
-    _, b, cpu_b = run(exe, os.path.join(out, "halved"), extra + [halved])
+        halved = [f"time.target_dt={0.5 * float(line)!r}"]
+    _, b, cpu_b = run(exe, os.path.join(out, "halved"), extra + halved)
     for name, s, cpu in (("case", a, cpu_a), ("halved step", b, cpu_b - cpu_a)):
         print(f"{name}: {s['steps']} steps, {s['wall_s']:.1f} s wall, {cpu:.1f} s CPU, "
               f"{s['ns_per_element_step']:.0f} ns per element-step (wall), {1e9 * cpu / (s['steps'] * s['elements']):.0f} "

@@ -314,8 +314,8 @@ constexpr KeyDescriptor schema[] = {
    "`{ t = [...], value = [...] }` (linear in simulated time, all values > 0) lets the step grow as the solid "
    "takes over, e.g. small while a nearly all-liquid slice holds no strain energy (see docs/billet.md). "
    "`\"auto\"`: mass scaling with the largest step that keeps the energy audit (energy_ratio_warning, "
-   "added_mass_limit) within its limits, chosen again every mass_scaling_interval steps as the shell forms "
-   "(docs/theory.md, \"The automatic step\"). A target above a tenth of time.end is refused (inertia would set "
+   "added_mass_limit) at a sixteenth of its limits, chosen again at the end of every audit_window as the shell "
+   "forms; the same on any rank count (docs/theory.md, \"The automatic step\"). A target above a tenth of time.end is refused (inertia would set "
    "the stresses)."},
   {"time.fixed_dt", K::real, N::optional, "0.0", "s", non_negative, "",
    "When > 0, forces this step without mass scaling; refused above the stable limit. Exclusive with target_dt."},

@@ -29,7 +29,7 @@ void conserve_momentum(Model& m) {
   if (!m.reference_velocity.empty()) {
     // Added mass arrives moving with the reference motion: the momentum of v − v_ref is conserved.
     for (int i = 0; i < m.num_nodes; ++i) {
-      const double ratio = m.mass_previous[i] / m.mass[i];
+      const double ratio = kept_speed_ratio(m.mass_previous[i], m.mass[i]);
       for (int d = 0; d < 3; ++d) {
         const std::size_t k = static_cast<std::size_t>(i) * 3 + d;
         m.v[k] = m.reference_velocity[k] + (m.v[k] - m.reference_velocity[k]) * ratio;
@@ -38,7 +38,7 @@ void conserve_momentum(Model& m) {
     return;
   }
   for (int i = 0; i < m.num_nodes; ++i) {
-    const double ratio = m.mass_previous[i] / m.mass[i];
+    const double ratio = kept_speed_ratio(m.mass_previous[i], m.mass[i]);
     double* v = node3(m.v, i);
     for (int d = 0; d < 3; ++d) v[d] *= ratio;
   }

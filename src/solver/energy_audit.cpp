@@ -28,19 +28,20 @@ EnergyAlarm record_step(EnergyAudit& e, const StepTotals& t, double out_of_plane
   return EnergyAlarm::none;
 }
 
-double mean_motion_kinetic(std::span<const double> mass, std::span<const double> u, std::span<const double> u0,
-                           std::span<const std::int32_t> nodes, double duration,
-                           std::span<const double> reference) {
-  if (!(duration > 0.0)) return 0.0;
-  double twice = 0.0;
+ExactSum mean_motion_kinetic(std::span<const double> mass, std::span<const double> u, std::span<const double> u0,
+                             std::span<const std::int32_t> nodes, double duration,
+                             std::span<const double> reference) {
+  ExactSum sum;
+  if (!(duration > 0.0)) return sum;
+  const double half_rate2 = 0.5 / (duration * duration);
   for (const std::int32_t i : nodes) {
     const std::size_t k = static_cast<std::size_t>(i) * 3;
     double d[3] = {u[k] - u0[k], u[k + 1] - u0[k + 1], u[k + 2] - u0[k + 2]};
     if (!reference.empty())
       for (int c = 0; c < 3; ++c) d[c] -= reference[k + static_cast<std::size_t>(c)] * duration;
-    twice += mass[static_cast<std::size_t>(i)] * (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    sum.add(half_rate2 * mass[static_cast<std::size_t>(i)] * (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]));
   }
-  return 0.5 * twice / (duration * duration);
+  return sum;
 }
 
 bool any_solid_cell(const Model& m) {
@@ -58,7 +59,9 @@ bool any_solid_cell(const Model& m) {
 
 void close_window(EnergyAudit& e, double mean_kinetic, bool shell, double time, long steps) {
   const double stored = e.window_steps > 0 ? e.window_stored / e.window_steps : 0.0;
-  e.ke_se_ratio = shell && stored > 0.0 ? mean_kinetic / stored : 0.0;
+  e.steering_ratio = stored > 0.0 ? mean_kinetic / stored : 0.0;
+  e.ke_se_ratio = shell ? e.steering_ratio : 0.0;
+  e.shell = shell;
   e.ke_se.offer(e.ke_se_ratio, time, steps);
   e.window_stored = 0.0;
   e.window_steps = 0;

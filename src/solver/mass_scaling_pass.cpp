@@ -26,6 +26,7 @@ void Simulation::rescale_masses() {
   // Tie momenta before the change: the tie's velocity (0 where this rank has none of its nodes) times its mass.
   const std::size_t nt = m.ties.size();
   tie_momentum_.assign(nt, 0.0);
+  tie_mass_before_.assign(masses_.tie_mass.begin(), masses_.tie_mass.end());
   for (std::size_t k = 0; k < nt; ++k)
     if (!m.ties[k].nodes.empty())
       tie_momentum_[k] = node3(m.v, m.ties[k].nodes[0])[m.ties[k].component] * masses_.tie_mass[k];
@@ -40,7 +41,8 @@ void Simulation::rescale_masses() {
   steps_since_scaling_ = 0;
   for (std::size_t k = 0; k < nt; ++k) {
     const double new_mass = masses_.tie_mass[k];
-    const double vt = new_mass > 0.0 ? tie_momentum_[k] / new_mass : 0.0;  // tie momentum kept
+    // Tie momentum kept where the tie gains mass; where it loses mass the tie keeps its velocity.
+    const double vt = new_mass > 0.0 ? tie_momentum_[k] / std::max(new_mass, tie_mass_before_[k]) : 0.0;
     for (int node : m.ties[k].nodes) node3(m.v, node)[m.ties[k].component] = vt;
   }
 }

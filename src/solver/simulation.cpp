@@ -256,8 +256,9 @@ void Simulation::audit_energy() {
 void Simulation::close_audit_window() {
   const Model& m = model_;
   const double duration = time_ - window_t0_;
-  double ke = comm_.sum(mean_motion_kinetic(m.mass, m.u, window_u0_, dist_.owned_nodes, duration,
-                                                  m.reference_velocity));
+  window_ke_[0] = mean_motion_kinetic(m.mass, m.u, window_u0_, dist_.owned_nodes, duration, m.reference_velocity);
+  comm_.sum(window_ke_, window_ke_digits_);
+  double ke = window_ke_[0].value();
   if (m.out_of_plane.active && duration > 0.0) {
     const double rate = (m.out_of_plane.strain - window_ez0_) / duration;
     ke += 0.5 * m.out_of_plane.mass * rate * rate;
@@ -271,7 +272,7 @@ void Simulation::close_audit_window() {
 
 void Simulation::choose_auto_step() {
   const AutoStep next = next_auto_step(
-      deck_.time, {auto_dt_, energy_.ke_se_ratio, energy_.added_mass_ratio, deck_.time.safety_factor * initial_limit_});
+      deck_.time, {auto_dt_, energy_.steering_ratio, energy_.added_mass_ratio, deck_.time.safety_factor * initial_limit_, energy_.shell});
   auto_dt_ = next.dt;
   auto_reason_ = next.reason;
   rescale_masses();  // the masses for the new step; the interval counts from here

@@ -42,17 +42,18 @@ void GlobalSums::reduce_step(const Model& m, const MechanicsSums& local, double 
 }
 
 void GlobalSums::reduce_masses(const Model& m, std::span<const std::int32_t> owned_nodes, MassTotals& out) {
+  // Each tie's mass, then the physical and the scaled totals: all exact (the added-mass ratio steers the
+  // automatic step, which must not depend on the rank count).
   const std::size_t nt = m.ties.size();
-  terms_.assign(nt, ExactSum{});
+  terms_.assign(nt + 2, ExactSum{});
   for (std::size_t k = 0; k < nt; ++k)
     for (int node : m.ties[k].nodes)
       if (m.node_owned[node]) terms_[k].add(m.mass[node]);
-  double totals[2] = {0.0, 0.0};  // physical and scaled mass
-  for (int i : owned_nodes) totals[0] += m.mass_physical[i], totals[1] += m.mass[i];
-  reduce(nt, totals);
+  for (int i : owned_nodes) terms_[nt].add(m.mass_physical[i]), terms_[nt + 1].add(m.mass[i]);
+  reduce(nt + 2, {});
   out.tie_mass.resize(nt);
   for (std::size_t k = 0; k < nt; ++k) out.tie_mass[k] = terms_[k].value();
-  out.physical = totals[0], out.scaled = totals[1];
+  out.physical = terms_[nt].value(), out.scaled = terms_[nt + 1].value();
 }
 
 }  // namespace meniscus

@@ -80,15 +80,22 @@ const char* to_string(AutoStepReason reason) {
   return "?";
 }
 
+double auto_ladder_step(double dt) {
+  if (!(dt > 0.0) || !std::isfinite(dt)) return dt;
+  return std::exp2(std::floor(auto_ladder_rungs * std::log2(dt)) / auto_ladder_rungs);
+}
+
 AutoStep next_auto_step(const TimeControl& tc, const AutoStepInput& in) {
   AutoStep s{in.dt * auto_growth, AutoStepReason::growth};
+  const double goal = in.shell ? auto_goal : auto_liquid_goal;
   auto cap = [&](double ratio, double limit, AutoStepReason why) {
     if (ratio <= 0.0) return;
-    const double dt = in.dt * std::max(auto_shrink, std::sqrt(auto_goal * limit / ratio));
+    const double dt = in.dt * std::max(auto_shrink, std::sqrt(goal * limit / ratio));
     if (dt < s.dt) s = {dt, why};
   };
   cap(in.ke_se_ratio, tc.energy_ratio_warning, AutoStepReason::kinetic_energy);
   cap(in.added_mass_ratio, tc.added_mass_limit, AutoStepReason::added_mass);
+  s.dt = auto_ladder_step(s.dt);
   if (s.dt > 0.1 * tc.end_time) s = {0.1 * tc.end_time, AutoStepReason::ceiling};
   if (s.dt < in.natural_dt) s = {in.natural_dt, AutoStepReason::natural_limit};
   return s;

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "meniscus/mechanics/constraints.hpp"
+#include "meniscus/mechanics/mass_scaling.hpp"
 #include "meniscus/mechanics/nodal_update.hpp"
 #include "meniscus/mesh/structured_mesh.hpp"
 #include "meniscus/model/nodal_sink.hpp"
@@ -24,6 +25,31 @@ Model strip(const std::vector<MechanicalBc>& bcs = {}, PlaneMode plane = PlaneMo
   Model m = build_model(d, mesh);
   resolve_tie_constraints(d, mesh, m);
   return m;
+}
+
+TEST(MassScaling, AddedMassKeepsMomentumAndRemovedMassKeepsTheVelocity) {
+  // A node that gains mass keeps its momentum (the mass arrives at rest); one that loses mass keeps its velocity
+  // (the mass leaves moving with it, taking its own momentum): no rescaling raises a node's kinetic energy.
+  Model m = strip();
+  m.mass_previous.assign(static_cast<std::size_t>(m.num_nodes), 2.0);
+  m.mass.assign(static_cast<std::size_t>(m.num_nodes), 2.0);
+  m.mass[0] = 8.0;     // gains
+  m.mass[1] = 0.5;     // loses
+  for (int i = 0; i < m.num_nodes; ++i) node3(m.v, i)[0] = 1.0, node3(m.v, i)[1] = -3.0;
+  conserve_momentum(m);
+  EXPECT_DOUBLE_EQ(node3(m.v, 0)[0] * m.mass[0], 1.0 * 2.0);
+  EXPECT_DOUBLE_EQ(node3(m.v, 0)[1] * m.mass[0], -3.0 * 2.0);
+  EXPECT_DOUBLE_EQ(node3(m.v, 1)[0], 1.0);
+  EXPECT_DOUBLE_EQ(node3(m.v, 1)[1], -3.0);
+  EXPECT_DOUBLE_EQ(node3(m.v, 2)[0], 1.0);  // unchanged mass
+  // With a reference motion the same holds for the velocity relative to it.
+  m.reference_velocity.assign(m.v.size(), 0.0);
+  for (int i = 0; i < m.num_nodes; ++i) node3(m.reference_velocity, i)[0] = 0.5, node3(m.v, i)[0] = 1.0;
+  m.mass_previous = m.mass;
+  m.mass[0] = 16.0, m.mass[1] = 0.25;
+  conserve_momentum(m);
+  EXPECT_DOUBLE_EQ(node3(m.v, 0)[0], 0.5 + 0.5 * 8.0 / 16.0);
+  EXPECT_DOUBLE_EQ(node3(m.v, 1)[0], 1.0);
 }
 
 TEST(NodalUpdate, CentralDifferenceMovesAConstantlyForcedMassExactly) {

@@ -18,6 +18,16 @@ meniscus_rank_test(mpi_rank_invariance_billet ${PROJECT_SOURCE_DIR}/cases/billet
                    --set time.end=0.1 --set "output.times=[0.05,0.1]")
 set_property(TEST mpi_rank_invariance_billet PROPERTY ENVIRONMENT RANK_CONTINUE=1)
 
+# The automatic step (time.target_dt = "auto") chooses its step from global sums: exact window sums and a ladder
+# of steps keep it, and so every field, the same on any rank count. Short windows for many choices: the
+# Weiner–Boley slice with a shell from the first steps, the billet octant while still liquid (contact, ties).
+meniscus_rank_test(mpi_rank_invariance_auto_step_weiner_boley_2d ${PROJECT_SOURCE_DIR}/cases/weiner_boley_2d.toml
+                   --set "time.target_dt=\"auto\"" --set time.audit_window=200 --set time.end=0.5
+                   --set "output.times=[0.25,0.5]")
+meniscus_rank_test(mpi_rank_invariance_auto_step_billet ${PROJECT_SOURCE_DIR}/cases/billet.toml
+                   --set "time.target_dt=\"auto\"" --set time.audit_window=200 --set time.end=0.02
+                   --set "output.times=[0.01,0.02]")
+
 # The 3D funnel piece: depth-dependent mold, local time, the mold-carried reference motion (a coarse mesh).
 meniscus_rank_test(mpi_rank_invariance_funnel_3d ${PROJECT_SOURCE_DIR}/cases/funnel_3d.toml
                    --set mesh.parameters.h_t=0.01 --set mesh.parameters.h_mold=2e-3 --set mesh.parameters.h_liquid=5e-3

@@ -38,7 +38,7 @@ EnergyAudit audit_window(Motion motion, int nodes, bool shell, double* max_insta
     EXPECT_EQ(record_step(e, t, 0.0, 0.0, n, time, window, ke_checkpoint), EnergyAlarm::none);
     EXPECT_EQ(e.window_full, n == window);
   }
-  close_window(e, mean_motion_kinetic(mass, u, u0, owned, window * dt), shell, window * dt, window);
+  close_window(e, mean_motion_kinetic(mass, u, u0, owned, window * dt).value(), shell, window * dt, window);
   if (max_instantaneous) *max_instantaneous = peak;
   return e;
 }
@@ -69,10 +69,33 @@ TEST(EnergyAudit, RingingOfAFewStepsPeriodAveragesOut) {
   EXPECT_EQ(judge(e, 0.05, 1e9), AuditVerdict::within);
 }
 
-TEST(EnergyAudit, NoSolidCellNoRatio) {
-  const EnergyAudit e = audit_window([](double t) { return 0.4 * t; }, 10, false);
+TEST(EnergyAudit, NoSolidCellNoRatioButTheStepStillSteersOnIt) {
+  const double v = 0.4;
+  const EnergyAudit e = audit_window([&](double t) { return v * t; }, 10, false);
   EXPECT_EQ(e.ke_se_ratio, 0.0);
+  EXPECT_EQ(e.ke_se.value, 0.0);
   EXPECT_EQ(judge(e, 0.05, 1e9), AuditVerdict::within);
+  // The automatic step sees the same ratio as with a shell (and the window's lack of one).
+  EXPECT_NEAR(e.steering_ratio, 0.5 * 3.0 * 10 * v * v / stored, 1e-12);
+  EXPECT_FALSE(e.shell);
+}
+
+TEST(EnergyAudit, TheMeanMotionSumIsExactWhateverTheNodeOrder) {
+  // Terms of very different size: a plain sum depends on their order (and so on how nodes are split among
+  // ranks); the exact one does not, and rounds the exact total once.
+  const int n = 1000;
+  std::vector<double> mass(n), u(3 * n, 0.0), u0(3 * n, 0.0);
+  for (int i = 0; i < n; ++i) mass[i] = i % 7 == 0 ? 1e8 : 1e-6 * (i + 1), u[3 * i] = 1e-3 * std::sin(0.1 * i);
+  std::vector<std::int32_t> forward(n), backward(n), odd, even;
+  for (int i = 0; i < n; ++i) forward[i] = i, backward[i] = n - 1 - i, (i % 2 ? odd : even).push_back(i);
+  const ExactSum a = mean_motion_kinetic(mass, u, u0, forward, 0.1), b = mean_motion_kinetic(mass, u, u0, backward, 0.1);
+  ExactSum split = mean_motion_kinetic(mass, u, u0, odd, 0.1);
+  split += mean_motion_kinetic(mass, u, u0, even, 0.1);
+  EXPECT_EQ(a.value(), b.value());
+  EXPECT_EQ(a.value(), split.value());
+  long double reference = 0.0L;
+  for (int i = 0; i < n; ++i) reference += 0.5L * mass[i] * u[3 * i] * u[3 * i] / 0.01L;
+  EXPECT_NEAR(a.value(), static_cast<double>(reference), 1e-13 * a.value());
 }
 
 TEST(EnergyAudit, TheAddedMassPeakIsKeptWithItsTimeAndStep) {

@@ -101,30 +101,44 @@ TEST(StepControl, AnOutputWithinTwoStepsIsReachedInTwoEqualSteps) {
 }
 
 // The automatic step: both audited ratios scale as Δt², so a ratio R at Δt maps to Δt √(G/R) for the goal G (a
-// quarter of the limit); growth and shrinking per window are bounded, the natural limit is a floor and a tenth of
-// the run a ceiling.
+// sixteenth of the limit with a shell, the limit itself without); growth and shrinking per window are bounded,
+// the result lies on the ladder 2^(k/64), the natural limit is a floor and a tenth of the run a ceiling.
+TEST(AutoStep, TheLadderRoundsDownByLessThanARung) {
+  for (double dt : {1e-7, 3.3e-5, 1e-4, 0.7e-3, 1.0}) {
+    const double r = auto_ladder_step(dt);
+    EXPECT_LE(r, dt);
+    EXPECT_GT(r, dt * std::exp2(-1.0 / auto_ladder_rungs));
+    // A rung is a fixed point, and nearby values fall onto it.
+    EXPECT_EQ(auto_ladder_step(r), r);
+    EXPECT_EQ(auto_ladder_step(r * (1.0 + 1e-12)), r);
+  }
+  EXPECT_DOUBLE_EQ(auto_ladder_step(1e-4 * 0.5), 0.5 * auto_ladder_step(1e-4));  // octaves are rungs
+}
+
 TEST(AutoStep, AQuietWindowGrowsTheStepByTheBoundedFactor) {
   TimeControl tc = control();
   tc.auto_step = true;
-  const AutoStep s = next_auto_step(tc, {1e-4, 1e-6, 1e3, 1e-8});
+  const AutoStep s = next_auto_step(tc, {1e-4, 1e-8, 1e3, 1e-8});
   EXPECT_EQ(s.reason, AutoStepReason::growth);
-  EXPECT_DOUBLE_EQ(s.dt, 1e-4 * auto_growth);
-  // A window without stored energy (all liquid) has no ratio: growth alone.
-  EXPECT_DOUBLE_EQ(next_auto_step(tc, {1e-4, 0.0, 0.0, 1e-8}).dt, 1e-4 * auto_growth);
+  EXPECT_DOUBLE_EQ(s.dt, auto_ladder_step(1e-4 * auto_growth));
+  // A window without stored energy has no ratio: growth alone.
+  EXPECT_DOUBLE_EQ(next_auto_step(tc, {1e-4, 0.0, 0.0, 1e-8}).dt, auto_ladder_step(1e-4 * auto_growth));
 }
 
 TEST(AutoStep, TheKineticEnergyRatioSetsTheStepThatReachesItsGoal) {
   TimeControl tc = control();
   tc.auto_step = true;
   tc.energy_ratio_warning = 0.05;
-  // R = 0.05 at 1e-4 s: the goal 0.0125 needs Δt² four times smaller, Δt halved.
-  const AutoStep s = next_auto_step(tc, {1e-4, 0.05, 1e3, 1e-8});
+  // With a shell, R = 0.0125 at 1e-4 s: the goal 0.05/16 needs Δt² four times smaller, Δt halved.
+  const AutoStep s = next_auto_step(tc, {1e-4, 0.0125, 1e3, 1e-8, true});
   EXPECT_EQ(s.reason, AutoStepReason::kinetic_energy);
-  EXPECT_NEAR(s.dt, 0.5e-4, 1e-18);
-  // Slightly below the goal: it grows to reach it (√(0.0125/0.01) = 1.118 < 1.25).
-  EXPECT_NEAR(next_auto_step(tc, {1e-4, 0.01, 1e3, 1e-8}).dt, 1e-4 * std::sqrt(1.25), 1e-18);
+  EXPECT_DOUBLE_EQ(s.dt, auto_ladder_step(0.5e-4));
+  // The same ratio without a shell steers to the limit itself: √(0.05/0.0125) = 2, the growth bound.
+  EXPECT_DOUBLE_EQ(next_auto_step(tc, {1e-4, 0.0125, 1e3, 1e-8, false}).dt, auto_ladder_step(2e-4));
+  // Slightly below the goal: it grows to reach it (√(0.003125/0.0025) = 1.118 < 2).
+  EXPECT_DOUBLE_EQ(next_auto_step(tc, {1e-4, 0.0025, 1e3, 1e-8}).dt, auto_ladder_step(1e-4 * std::sqrt(1.25)));
   // Far above: shrinks by at most auto_shrink in one window.
-  EXPECT_DOUBLE_EQ(next_auto_step(tc, {1e-4, 100.0, 1e3, 1e-8}).dt, 1e-4 * auto_shrink);
+  EXPECT_DOUBLE_EQ(next_auto_step(tc, {1e-4, 100.0, 1e3, 1e-8}).dt, auto_ladder_step(1e-4 * auto_shrink));
 }
 
 TEST(AutoStep, TheAddedMassLimitCapsTheStepAndTheFloorAndCeilingHold) {
@@ -132,10 +146,10 @@ TEST(AutoStep, TheAddedMassLimitCapsTheStepAndTheFloorAndCeilingHold) {
   tc.auto_step = true;
   tc.end_time = 1.0;
   tc.added_mass_limit = 1e8;
-  // 1e8 at 1e-4 s: the goal 2.5e7 halves the step, below what the KE/SE ratio asks.
-  const AutoStep s = next_auto_step(tc, {1e-4, 0.001, 1e8, 1e-8});
+  // 2.5e7 at 1e-4 s: the goal 1e8/16 halves the step, below what the KE/SE ratio asks.
+  const AutoStep s = next_auto_step(tc, {1e-4, 0.0001, 2.5e7, 1e-8});
   EXPECT_EQ(s.reason, AutoStepReason::added_mass);
-  EXPECT_NEAR(s.dt, 0.5e-4, 1e-18);
+  EXPECT_DOUBLE_EQ(s.dt, auto_ladder_step(0.5e-4));
   // Never below the natural step (nothing is scaled there), never above a tenth of the run.
   const AutoStep floor = next_auto_step(tc, {1e-4, 100.0, 1e3, 0.9e-4});
   EXPECT_EQ(floor.reason, AutoStepReason::natural_limit);

@@ -21,9 +21,16 @@ void compute_scaled_masses(Model& model, const NodalSink& masses, double target_
 /// Added mass arrives at rest: v ← v m_old/m_new node by node (ties are restored by the caller, which can sum
 /// their masses over every rank: a tie keeps its total momentum, v = V Σm_old/Σm_new). Keeping v
 /// instead would create momentum wherever a moving node gains mass (a cell that has just solidified next to a
-/// contracting shell). Call once the nodal masses are complete. With a model.reference_velocity (the motion the
-/// molds carry the strand with) the added mass arrives moving with it: v ← v_ref + (v − v_ref) m_old/m_new.
+/// contracting shell). Removed mass leaves with the node's velocity and takes its own momentum with it, so the
+/// node keeps v: a node's speed never grows by rescaling (conserving the node's momentum instead would multiply
+/// its kinetic energy by m_old/m_new, 10⁶ when an automatic step shrinks 30-fold, and feed the kinetic energy
+/// that made the step shrink). Call once the nodal masses are complete. With a model.reference_velocity (the
+/// motion the molds carry the strand with) the added mass arrives moving with it: v ← v_ref + (v − v_ref) m_old/m_new.
 void conserve_momentum(Model& model);
+
+/// The factor on a node's velocity when its mass goes from m_old to m_new: m_old/m_new for added mass, 1 for
+/// removed mass (it leaves with the node's velocity).
+inline double kept_speed_ratio(double m_old, double m_new) { return m_new > m_old ? m_old / m_new : 1.0; }
 
 /// At a mass-scaling pass at time t: model.mean_velocity ← (u − u_at_last_pass)/(t − t_at_last_pass), the mean
 /// velocity since the last pass (once there was one), then u_at_last_pass ← u. The energy audit takes the kinetic

@@ -25,6 +25,7 @@
 #include <cstdint>
 #include <span>
 
+#include "meniscus/core/exact_sum.hpp"
 #include "meniscus/model/model.hpp"
 #include "meniscus/solver/step_sums.hpp"
 
@@ -51,6 +52,8 @@ struct EnergyAudit {
   int window_steps = 0;           ///< steps in the open window
   bool window_full = false;       ///< the last recorded step filled the window: close_window is due
   double ke_se_ratio = 0.0;       ///< R_w of the last closed window (0 before the first or without stored energy)
+  double steering_ratio = 0.0;    ///< the same ratio counted without a shell too: what the automatic step steers on
+  bool shell = false;             ///< the last closed window had a solid cell
   AuditPeak ke_se;                ///< peak R_w
   AuditPeak added_mass;           ///< peak added-mass ratio
   double added_mass_ratio = 0.0;  ///< current
@@ -69,9 +72,10 @@ EnergyAlarm record_step(EnergyAudit& audit, const StepTotals& totals, double out
 /// ½ Σ m_i |(u_i − u0_i)/duration − v_ref,i|² over `nodes` (this rank's part of KE_w). `reference` is the
 /// motion the molds carry the strand with (time.reference_motion = "mold"), empty when it rests: that motion is
 /// the quasi-static one, and only the departure from it is inertia that mass scaling inflates.
-double mean_motion_kinetic(std::span<const double> mass, std::span<const double> u, std::span<const double> u0,
-                           std::span<const std::int32_t> nodes, double duration,
-                           std::span<const double> reference = {});
+/// Summed exactly (core/exact_sum.hpp): the automatic step depends on it, and must not on the rank count.
+ExactSum mean_motion_kinetic(std::span<const double> mass, std::span<const double> u, std::span<const double> u0,
+                             std::span<const std::int32_t> nodes, double duration,
+                             std::span<const double> reference = {});
 /// Whether some local cell has every node at or below its block's solidus.
 bool any_solid_cell(const Model& model);
 /// Closes the full window with KE_w (summed over every rank, the out-of-plane DOF included): R_w, and its peak

@@ -16,6 +16,7 @@
 // Every nodal sum passes through the NodalExchange, overlapped with the exchange when partitioned, in the one
 // order that gives any rank count the serial bits.
 #pragma once
+#include <array>
 #include <filesystem>
 #include <memory>
 #include <span>
@@ -183,6 +184,9 @@ class Simulation {
   double initial_limit_ = unlimited;  ///< mechanical limit at t = 0 with every cell active (skip_liquid ignored)
   StableStep initial_local_;          ///< this rank's candidate for it
   std::vector<double> tie_momentum_;  ///< scratch of the mass-scaling pass, per tie
+  std::vector<double> tie_mass_before_;  ///< scratch of the mass-scaling pass, per tie
+  std::array<ExactSum, 1> window_ke_;         ///< the audit window's mean-motion kinetic energy, summed exactly
+  std::vector<std::int64_t> window_ke_digits_;  ///< its reduction's scratch
   std::unique_ptr<ImplicitStepper> implicit_;  ///< time.method = "implicit" only
   std::string run_id_;                ///< identity of this run and of its checkpoints (run_folder.hpp)
 };

@@ -35,7 +35,7 @@ struct StepTotals {
 /// The mass totals after a mass-scaling pass.
 struct MassTotals {
   std::vector<double> tie_mass;  ///< per tie, Σ m over its nodes (exact), kg
-  double physical = 0.0, scaled = 0.0;  ///< Σ of the physical and the scaled nodal masses (diagnostics), kg
+  double physical = 0.0, scaled = 0.0;  ///< Σ of the physical and the scaled nodal masses (exact), kg
 };
 
 /// The reductions, with their message scratch kept between steps (no allocation in the step).

@@ -58,15 +58,21 @@ StepChoice choose_step(const TimeControl& tc, double time, double dt_prev, const
 StepChoice choose_step_to(const TimeControl& tc, double target, double dt_prev, const StepLimits& limits,
                           double dt_max);
 
-// The automatic mass-scaled step (target_dt = "auto"), chosen again at every audit window (the mass-scaling
-// interval). At a quasi-static state the velocities are set by the load, not by the step, and the scaled masses
-// grow as Δt² (mechanics/mass_scaling.hpp), so both audited ratios scale as Δt²: the step that brings a ratio R
-// measured at Δt to a goal G is Δt √(G/R). The goal is a quarter of each limit (auto_goal): the window's ratio
-// is a mean over the steps of the window and the next window can be worse than the last. The step grows by at
-// most auto_growth a window, so that a shell that stiffens is audited before the step has outgrown it, and
-// shrinks by at most auto_shrink; it never falls below the natural limit f·Δt_mech (where nothing is scaled)
-// and never rises above a tenth of the run (the set-up's refusal).
-inline constexpr double auto_goal = 0.25, auto_growth = 1.25, auto_shrink = 0.25;
+// The automatic mass-scaled step (target_dt = "auto"), chosen again at every audit window. At a quasi-static
+// state the velocities are set by the load, not by the step, and the scaled masses grow as Δt²
+// (mechanics/mass_scaling.hpp), so both audited ratios scale as Δt²: the step that brings a ratio R measured at Δt
+// to a goal G is Δt √(G/R).
+//   - Once some cell is solid the goal is a sixteenth of each limit (auto_goal). The window's ratio is a mean over
+//     the whole slice, and the part of it that inertia alters most, the corner of a billet curling away from the
+//     mold, holds little of the strain energy: measured on the billet, a quarter of the limit moved the corner
+//     shell 6.9 % when the step was halved, an eighth 5.2 %, a sixteenth 3.8 % (docs/theory.md).
+//   - While every cell is liquid or mushy the ratio steers the step but is not judged (energy_audit.hpp): its goal
+//     is the limit itself (auto_liquid_goal). There is no shell to protect; the step only has to keep the slice
+//     following the mold. The billet's hand schedule ran that phase at ratios of 0.03 to 0.29 and passed its
+//     halving test.
+// The step grows by at most auto_growth a window and shrinks by at most auto_shrink; it never falls below the
+// natural limit f·Δt_mech (where nothing is scaled) and never rises above a tenth of the run (the set-up's refusal).
+inline constexpr double auto_goal = 1.0 / 16.0, auto_liquid_goal = 1.0, auto_growth = 2.0, auto_shrink = 0.25;
 
 /// What set the automatic step.
 enum class AutoStepReason { growth, kinetic_energy, added_mass, natural_limit, ceiling };
@@ -79,12 +85,20 @@ struct AutoStepInput {
   double ke_se_ratio = 0.0;       ///< R_w (0 when the window held no stored energy)
   double added_mass_ratio = 0.0;  ///< at the window's mass scaling
   double natural_dt = 0.0;        ///< f·Δt_mech with the physical masses, s
+  bool shell = true;              ///< some cell was solid in the window (else the ratio steers with the liquid goal)
 };
 
 struct AutoStep {
   double dt = 0.0;
   AutoStepReason reason = AutoStepReason::growth;
 };
+
+/// The step rounded down to the ladder 2^(k/auto_ladder_rungs) s (k an integer): the ratios the step is chosen
+/// from carry the strain energy, a sum whose last bits depend on how the cells are split among ranks; on a ladder
+/// a step differs between rank counts only if a ratio falls within those last bits of a rung (about one chance
+/// in 10¹¹ per choice), so an automatic run is bit for bit the same on any rank count. A rung is 1.1 %.
+inline constexpr double auto_ladder_rungs = 64.0;
+double auto_ladder_step(double dt);
 
 /// The next window's target step (pure).
 AutoStep next_auto_step(const TimeControl& tc, const AutoStepInput& in);
