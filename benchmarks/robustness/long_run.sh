@@ -47,7 +47,7 @@ wait "$job" || echo "mpirun exited $?"
 echo "end $(date -Is); $(uptime)" | tee -a load.txt
 # The progress lines: t, step, KE/SE, added mass, heat balance (one per progress_interval of wall time).
 echo "sim_time_s,step,ke_se,added_mass,heat_balance" >audit.csv
-sed -n 's/^  t \([0-9.e+-]*\) s.*step \([0-9]*\) .*KE\/SE \([0-9.e+-]*\)  added mass \([0-9.e+-]*\)  heat balance \([0-9.e+-]*\) .*/\1,\2,\3,\4,\5/p' \
+sed -n 's/^  t \([0-9.e+-]*\) *s.*step \([0-9]*\) .*KE\/SE \([0-9.e+-]*\)  added mass \([0-9.e+-]*\)  heat balance \([0-9.e+-]*\) .*/\1,\2,\3,\4,\5/p' \
   run.log >>audit.csv
 /usr/bin/python3 "$root/benchmarks/robustness/plot_long_run.py" "$out" || true
 cat out/summary.json
