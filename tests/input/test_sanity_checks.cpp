@@ -82,7 +82,8 @@ TEST(SteelByComposition, SolidusAndLiquidusFollowTheCompositionWhenNotGiven) {
   // The resolved deck carries the composition and the computed temperatures, and parses back to the same values.
   const fs::path again = fs::path(MENISCUS_BINARY_DIR) / "resolved_low_carbon.toml";
   std::ofstream(again) << describe_deck(d);
-  const MaterialConfig& e = parse_deck(again).materials[0];
+  const Deck back = parse_deck(again);  // kept: a reference into a temporary deck would dangle
+  const MaterialConfig& e = back.materials[0];
   EXPECT_EQ(e.thermal.solidus, m.thermal.solidus);
   EXPECT_EQ(e.steel.manganese, 0.25);
 }
