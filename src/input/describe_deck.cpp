@@ -9,6 +9,7 @@
 
 #include <array>
 #include <cctype>
+#include <cmath>
 #include <filesystem>
 #include <string>
 #include <type_traits>
@@ -20,7 +21,8 @@
 namespace meniscus {
 namespace {
 
-std::string num(double v) { return fmt::format("{}", v); }
+/// Shortest round-trip form; a negative zero as "-0.0" ("-0" would read back as the integer 0, losing the sign).
+std::string num(double v) { return v == 0.0 && std::signbit(v) ? "-0.0" : fmt::format("{}", v); }
 
 std::string str(std::string_view s) {
   std::string out = "\"";

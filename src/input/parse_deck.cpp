@@ -202,7 +202,7 @@ ThermalBc read_thermal_bc(const TomlReader& r, const Section& s) {
     bc.value = r.table(s, "value");
     if (bc.kind == ThermalBcKind::temperature && bc.value.min_value() < -273.15)
       r.fail(r.node(s, "value"), s.child("value"),
-             fmt::format("{} °C is below absolute zero (-273.15 °C)", bc.value.min_value()));
+             fmt::format("{} °C is below absolute zero ({} °C)", bc.value.min_value(), input_detail::absolute_zero));
   }
   return bc;
 }
@@ -613,7 +613,8 @@ Deck parse_deck_text(std::string_view text, const std::filesystem::path& file, c
   deck.parallel = read_parallel(r, top);
 
   // The temperature range every generated table must cover: 0 to 2000 °C widened to every temperature the deck
-  // names, with 100 °C to spare (tables are held constant outside their range).
+  // names, with 100 °C to spare (tables are held constant outside their range), and never below absolute zero
+  // (the resolved deck writes the tables out, and must parse back).
   double t_lo = std::min(0.0, deck.initial.temperature), t_hi = std::max(2000.0, deck.initial.temperature);
   const auto widen = [&](double t) { t_lo = std::min(t_lo, t), t_hi = std::max(t_hi, t); };
   for (const auto& bc : deck.thermal_bcs) {
@@ -624,7 +625,7 @@ Deck parse_deck_text(std::string_view text, const std::filesystem::path& file, c
     widen(deck.materials[i].thermal.solidus), widen(deck.materials[i].thermal.liquidus);
     if (const auto& cp = pending[i].specific_heat) widen(cp->x().front()), widen(cp->x().back());
   }
-  t_lo -= 100.0, t_hi += 100.0;
+  t_lo = std::max(t_lo - 100.0, input_detail::absolute_zero), t_hi += 100.0;
   for (std::size_t i = 0; i < deck.materials.size(); ++i) finish_material(deck.materials[i], pending[i], t_lo, t_hi);
   deck.warnings = check_deck_sanity(deck);
   return deck;

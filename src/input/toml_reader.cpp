@@ -43,9 +43,6 @@ std::string must_be(const Range& r) {
   return fmt::format("must be {}{}", interval ? "in " : "", r.str());
 }
 
-/// Temperatures are in °C: none can be below absolute zero (a deck in Kelvin with a sign error, or a typo).
-constexpr double absolute_zero = -273.15;
-
 bool is_array_of_tables(const toml::node& n) {
   const auto* a = n.as_array();
   if (!a) return false;

@@ -21,6 +21,9 @@
 
 namespace meniscus::input_detail {
 
+/// Temperatures are in °C: none can be below absolute zero (a deck in Kelvin with a sign error, or a typo).
+inline constexpr double absolute_zero = -273.15;
+
 inline constexpr std::string_view override_source_prefix = "--set ";
 
 struct Section {
