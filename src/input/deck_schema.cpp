@@ -315,8 +315,8 @@ constexpr KeyDescriptor schema[] = {
    "takes over, e.g. small while a nearly all-liquid slice holds no strain energy (see docs/billet.md). "
    "`\"auto\"`: mass scaling with the largest step that keeps the energy audit (energy_ratio_warning, "
    "added_mass_limit) at a sixteenth of its limits, chosen again at the end of every audit_window as the shell "
-   "forms; the same on any rank count (docs/theory.md, \"The automatic step\"). A target above a tenth of time.end is refused (inertia would set "
-   "the stresses)."},
+   "forms; the same on any rank count (docs/theory.md, \"The automatic step\"). A target above a tenth of "
+   "time.end is refused (inertia would set the stresses)."},
   {"time.fixed_dt", K::real, N::optional, "0.0", "s", non_negative, "",
    "When > 0, forces this step without mass scaling; refused above the stable limit. Exclusive with target_dt."},
   {"time.mass_scaling_interval", K::integer, N::optional, "100", "steps", at_least(1), "",

@@ -200,7 +200,7 @@ ThermalBc read_thermal_bc(const TomlReader& r, const Section& s) {
     for (const char* k : {"h", "ambient"}) r.refuse(s, k, "only applies to type = \"convection\"");
     if (!r.has(s, "value")) r.fail_missing(s, "value", fmt::format("type = \"{}\"", type));
     bc.value = r.table(s, "value");
-    if (bc.kind == ThermalBcKind::temperature && bc.value.min_value() < -273.15)
+    if (bc.kind == ThermalBcKind::temperature && bc.value.min_value() < input_detail::absolute_zero)
       r.fail(r.node(s, "value"), s.child("value"),
              fmt::format("{} °C is below absolute zero ({} °C)", bc.value.min_value(), input_detail::absolute_zero));
   }

@@ -271,8 +271,8 @@ void Simulation::close_audit_window() {
 }
 
 void Simulation::choose_auto_step() {
-  const AutoStep next = next_auto_step(
-      deck_.time, {auto_dt_, energy_.steering_ratio, energy_.added_mass_ratio, deck_.time.safety_factor * initial_limit_, energy_.shell});
+  const AutoStep next = next_auto_step(deck_.time, {auto_dt_, energy_.steering_ratio, energy_.added_mass_ratio,
+                                                    deck_.time.safety_factor * initial_limit_, energy_.shell});
   auto_dt_ = next.dt;
   auto_reason_ = next.reason;
   rescale_masses();  // the masses for the new step; the interval counts from here

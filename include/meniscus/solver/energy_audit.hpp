@@ -17,7 +17,8 @@
 // a smaller step lowers. The criterion is about the shell: a window counts once some cell is solid (every node
 // at or below its solidus). Before, the slice is liquid or mushy, has no strength to speak of (a fluid's
 // kinetic/strain energy ratio says nothing about quasi-static stresses; the billet's squeezed liquid slice
-// reaches 0.29) and no shell whose stresses inertia could alter. A window without stored energy has no ratio
+// reaches 0.29) and no shell whose stresses inertia could alter (such a window still steers the automatic step,
+// as steering_ratio). A window without stored energy has no ratio
 // either. Nothing depends on the run's end time. The audit keeps the peak of R_w and of the added-mass ratio with the time and
 // step where each happened.
 #pragma once
